@@ -41,4 +41,6 @@ extern const cb_field_table cb_space_fields, cb_derived_fields; /* src/space.c: 
 
 extern const cb_field_table cb_diff_param_fields, cb_diff_design_fields, cb_diff_map_fields, cb_diff_summary_fields; /* src/diff.c */
 
+extern const cb_field_table cb_evaluation_fields, cb_duty_point_fields; /* src/duty.c */
+
 #endif

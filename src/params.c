@@ -1026,7 +1026,7 @@ cb_status cb_param_apply_text(const char *text, const char *origin, const char *
 
 /* ---- the public view ---------------------------------------------------------- */
 
-static const char *const target_names[CB_TARGET_COUNT] = {"design"};
+static const char *const target_names[CB_TARGET_COUNT] = {"design", "study"};
 
 static void fill_info(const cb_param_def *p, cb_param_info *info)
 {

@@ -22,6 +22,8 @@
 
 typedef enum cb_param_target {
     CB_TARGET_DESIGN = 0, /* cb_design */
+    CB_TARGET_STUDY,      /* a study's settings struct: rows in the study's own
+                             table (src/study_file.h), not in this one */
     CB_TARGET_COUNT
 } cb_param_target;
 

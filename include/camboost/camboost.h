@@ -14,6 +14,7 @@
 #include "camboost/design.h"
 #include "camboost/diff.h"
 #include "camboost/distributor.h"
+#include "camboost/duty.h"
 #include "camboost/fluid.h"
 #include "camboost/forces.h"
 #include "camboost/friction.h"
