@@ -12,6 +12,7 @@
 #include "camboost/design.h"
 #include "camboost/fluid.h"
 #include "camboost/study.h"
+#include "compare_impl.h"
 #include "csv.h"
 
 #define K_TO_C(k) ((k) - CB_ZERO_CELSIUS_K)
@@ -315,6 +316,13 @@ cb_status cb_compare_run(const cb_model *m, const cb_bench *b, unsigned losses,
                          cb_error *err)
 {
     return compare_run(m, b, losses, 0, tick, ctx, r, err);
+}
+
+cb_status cb_compare_run_threads(const cb_model *m, const cb_bench *b, unsigned losses,
+                                 int threads, cb_compare_tick tick, void *ctx,
+                                 cb_compare *r, cb_error *err)
+{
+    return compare_run(m, b, losses, threads, tick, ctx, r, err);
 }
 
 void cb_compare_settings_default(cb_compare_settings *s)

@@ -40,5 +40,6 @@ extern const cb_field_table cb_simulate_fields, cb_simulate_sample_fields, cb_si
 extern const cb_field_table cb_space_fields, cb_derived_fields; /* src/space.c: cb_space, cb_derived */
 
 extern const cb_field_table cb_diff_param_fields, cb_diff_design_fields, cb_diff_map_fields, cb_diff_summary_fields; /* src/diff.c */
+extern const cb_field_table cb_calibrate_param_fields, cb_calibrate_corr_fields, cb_calibrate_table1_fields, cb_calibrate_loo_fields, cb_calibrate_fields; /* src/calibrate_write.c */
 
 #endif

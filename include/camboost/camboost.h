@@ -7,6 +7,7 @@
 #include "camboost/abi.h"
 #include "camboost/bearing.h"
 #include "camboost/calc.h"
+#include "camboost/calibrate.h"
 #include "camboost/cam.h"
 #include "camboost/compare.h"
 #include "camboost/compress.h"

@@ -30,6 +30,7 @@ int cmd_point(int argc, char **argv);
 int cmd_map(int argc, char **argv);
 int cmd_ripple(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
+int cmd_calibrate(int argc, char **argv);
 int cmd_calc(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_fields(int argc, char **argv);

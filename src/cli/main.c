@@ -24,6 +24,7 @@ static const cli_command commands[] = {
     {"ripple", "outlet flow ripple against an oscillating intensifier, harmonics, p-V loops", cmd_ripple},
     {"simulate", "chamber-resolved time-domain model to its periodic steady state", cmd_simulate},
     {"compare", "simulate bench measurements and report the errors (eq. 15, table 1)", cmd_compare},
+    {"calibrate", "fit design coefficients to bench measurements (least squares on eq. 15)", cmd_calibrate},
     {"calc", "sub-model calculators: oil, bearing, orifice, overlap, ring", cmd_calc},
     {"diff", "compare two designs: parameters, key numbers, maps on shared scales", cmd_diff},
     {"run", "the full default study of a design into a directory with index.html", cmd_run},
