@@ -31,7 +31,7 @@ const char *cb_calibrate_loo_name(int mode)
 {
     switch (mode) {
     case CB_CALIBRATE_LOO_REFIT: return "refit";
-    case CB_CALIBRATE_LOO_ONE_STEP: return "one_step";
+    case CB_CALIBRATE_LOO_LINEAR: return "linear";
     case CB_CALIBRATE_LOO_NONE: return "none";
     default: return NULL;
     }
@@ -445,7 +445,7 @@ static cb_status loo_run(fit_ctx *c, const cb_bench *fitb, const double *ustar, 
         o->flow_error_pct = 100.0 * gsl_vector_get(fo->f, 2 * k + 1);
         o->loo_pressure_error_pct = o->loo_flow_error_pct = NAN;
         double rk[2];
-        if (r->loo_mode == CB_CALIBRATE_LOO_ONE_STEP) {
+        if (r->loo_mode == CB_CALIBRATE_LOO_LINEAR) {
             if (one_step(fo->J, fo->f, k, rk)) {
                 o->loo_pressure_error_pct = 100.0 * rk[0];
                 o->loo_flow_error_pct = 100.0 * rk[1];
@@ -522,7 +522,7 @@ static cb_status check_settings(const cb_calibrate_settings *s, cb_error *err)
         return cb_error_set(err, CB_ERR_RANGE, "calibrate: tolerances must be >= 0");
     if (!cb_calibrate_loo_name(s->loo))
         return cb_error_set_value(err, CB_ERR_RANGE, "calibrate.loo", s->loo,
-                                  "calibrate.loo %d: not refit, one_step or none", s->loo);
+                                  "calibrate.loo %d: not refit, linear or none", s->loo);
     return CB_OK;
 }
 

@@ -82,7 +82,7 @@ static const cb_field loo_fields[] = {
               "eq. 15 on p2 predicted by the fit without the point (empty: the refit failed or the point does not operate)"),
     CB_F_REAL(cb_calibrate_loo, loo_flow_error_pct, "loo_flow_error_pct", "%", 1.0, "%.4f", 0u,
               "eq. 15 on Q2 predicted by the fit without the point"),
-    CB_F_INT(cb_calibrate_loo, iterations, "iterations", 0u, "iterations of the refit (0: one-step approximation)"),
+    CB_F_INT(cb_calibrate_loo, iterations, "iterations", 0u, "iterations of the refit (0: the linear one-step approximation)"),
 };
 
 const cb_field_table cb_calibrate_loo_fields = {
@@ -150,7 +150,7 @@ static const cb_field calibrate_fields[] = {
     {.name = "correlation", .unit = "", .description = "correlation matrix of the fitted values, row by row (calibrate_corr)",
      .type = CB_FIELD_ARRAY, .offset = offsetof(cb_calibrate, corr), .sub = &cb_calibrate_corr_fields,
      .count_offset = offsetof(cb_calibrate, ncorr), .flags = CB_FIELD_NO_TEXT},
-    {.name = "loo_mode", .unit = "", .description = "leave-one-out: refit (a full refit without each point), one_step (one Gauss-Newton step) or none",
+    {.name = "loo_mode", .unit = "", .description = "leave-one-out: refit (a full refit without each point), linear (one Gauss-Newton step from the fit, linearised) or none",
      .type = CB_FIELD_TEXT, .text = loo_mode_text},
     {.name = "loo_pressure_error_pct", .unit = "%", .description = "statistics of the leave-one-out errors on p2",
      .type = CB_FIELD_OBJECT, .offset = offsetof(cb_calibrate, loo_pressure), .sub = &stats_table},

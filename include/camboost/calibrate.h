@@ -33,8 +33,8 @@
  * Leave-one-out: for each bench point of the fit, the parameters without it
  * and the prediction of that point by them (eq. 15 errors of the
  * prediction). CB_CALIBRATE_LOO_REFIT refits from the fitted values without
- * the point (a full refit, m - 2 residuals); CB_CALIBRATE_LOO_ONE_STEP
- * takes one Gauss-Newton step from the fitted values without the point,
+ * the point (a full refit, m - 2 residuals); CB_CALIBRATE_LOO_LINEAR
+ * ("linear") takes one Gauss-Newton step from the fitted values without the point,
  * with the Jacobian at the solution (no model evaluation: u_-i = u -
  * (J^T J - J_i^T J_i)^-1 (J^T r - J_i^T r_i), the point predicted by the
  * linearisation r_i + J_i (u_-i - u)). */
@@ -57,11 +57,11 @@ CB_BEGIN_DECLS
 
 typedef enum cb_calibrate_loo_mode {
     CB_CALIBRATE_LOO_REFIT = 0,    /* a full refit without each point */
-    CB_CALIBRATE_LOO_ONE_STEP = 1, /* one Gauss-Newton step (see above) */
+    CB_CALIBRATE_LOO_LINEAR = 1, /* one Gauss-Newton step (see above) */
     CB_CALIBRATE_LOO_NONE = 2      /* no leave-one-out */
 } cb_calibrate_loo_mode;
 
-/* "refit", "one_step", "none" (NULL for another value). */
+/* "refit", "linear", "none" (NULL for another value). */
 const char *cb_calibrate_loo_name(int mode);
 
 /* Called after every model evaluation (one residual vector), from the
@@ -130,7 +130,7 @@ typedef struct cb_calibrate_loo {
     double loo_pressure_error_pct, loo_flow_error_pct; /* eq. 15 of the
                                   prediction without the point; NaN when the
                                   refit failed or the point does not operate */
-    int iterations;           /* of the refit (0 for one_step) */
+    int iterations;           /* of the refit (0 for linear) */
 } cb_calibrate_loo;
 
 /* Field tables (camboost/fields.h): "calibrate_param" (calibrate_params.csv,

@@ -12,9 +12,9 @@
 static const char calibrate_help[] =
     "usage: camboost calibrate --measured FILE.csv --fit SECTION.KEY[,SECTION.KEY...]\n"
     "                          [-d FILE] [-o DIR] [--json] [--quiet] [--threads N]\n"
-    "                          [--loo MODE] [--max-iter N] [--step DEG] [--skip-bad]\n"
-    "                          [--no-plots]\n\n"
-    "Fit numeric design keys (friction scales and curve parameters, ring leakage\n"
+    "                          [--loo refit|linear|none] [--max-iter N] [--step DEG]\n"
+    "                          [--skip-bad] [--no-plots]\n\n"
+    "Fit numeric design keys (friction scales, ring and valve-face leakage\n"
     "constants, bearing constants, loss coefficients) to bench points by bounded\n"
     "nonlinear least squares (GSL multifit_nlinear, trust region) on the eq. 15\n"
     "errors of the outlet pressure p2 and flow Q2, as relative errors so that\n"
@@ -36,9 +36,10 @@ static const char calibrate_help[] =
     "  --quiet              no progress, no file list\n"
     "  --threads N          threads of each bench comparison (default 0: every core);\n"
     "                       the result does not depend on it\n"
-    "  --loo MODE           leave-one-out: refit (default: a full refit without each\n"
-    "                       point), one-step (one Gauss-Newton step, no model\n"
-    "                       evaluation) or none\n"
+    "  --loo refit|linear|none  leave-one-out: refit (default: a full refit\n"
+    "                       without each point), linear (one Gauss-Newton step\n"
+    "                       from the fit without the point, no model evaluation)\n"
+    "                       or none\n"
     "  --max-iter N         iterations of each fit (default 50)\n"
     "  --step DEG           angular resolution of the model (default 1)\n"
     "  --skip-bad           leave malformed or out-of-range bench rows out\n"
@@ -87,12 +88,12 @@ static int parse_calibrate(int argc, char **argv, calibrate_opts *o, cb_calibrat
     cb_calibrate_settings_default(s);
     if (strcmp(o->loo, "refit") == 0)
         s->loo = CB_CALIBRATE_LOO_REFIT;
-    else if (strcmp(o->loo, "one-step") == 0 || strcmp(o->loo, "one_step") == 0)
-        s->loo = CB_CALIBRATE_LOO_ONE_STEP;
+    else if (strcmp(o->loo, "linear") == 0)
+        s->loo = CB_CALIBRATE_LOO_LINEAR;
     else if (strcmp(o->loo, "none") == 0)
         s->loo = CB_CALIBRATE_LOO_NONE;
     else
-        return cli_fail(CLI_USAGE, "--loo '%s': not refit, one-step or none", o->loo);
+        return cli_fail(CLI_USAGE, "--loo '%s': not refit, linear or none", o->loo);
     s->measured = o->measured;
     s->fit = o->fit;
     s->threads = o->threads;
