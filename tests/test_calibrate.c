@@ -204,17 +204,32 @@ static void test_leave_one_out_refit_and_one_step_agree(void **state)
     cb_calibrate_free(&one);
 }
 
-/* The fit does not depend on the number of threads of the comparison. */
+static void count(void *ctx, int evaluations)
+{
+    int *n = ctx;
+    if (evaluations != *n + 1)
+        fail_msg("tick %d after %d", evaluations, *n);
+    *n = evaluations;
+}
+
+/* The fit does not depend on the number of threads of the comparison; the
+ * tick counts every model evaluation once, in order. */
 static void test_threads_do_not_change_the_fit(void **state)
 {
     (void)state;
     cb_calibrate_settings s;
     cb_calibrate a, b;
+    int ticks = 0;
     settings(&s, SCALE, CB_CALIBRATE_LOO_NONE);
+    s.tick = count;
+    s.tick_ctx = &ticks;
     s.threads = 1;
     assert_int_equal(cb_calibrate_run(&ref, &s, &a, NULL), CB_OK);
+    assert_int_equal(ticks, a.evaluations);
+    ticks = 0;
     s.threads = 2;
     assert_int_equal(cb_calibrate_run(&ref, &s, &b, NULL), CB_OK);
+    assert_int_equal(ticks, b.evaluations);
     assert_true(a.params[0].value == b.params[0].value);
     assert_true(a.params[0].std_error == b.params[0].std_error);
     assert_int_equal(a.evaluations, b.evaluations);
