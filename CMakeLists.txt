@@ -73,6 +73,26 @@ foreach(lib sundials_cvodes sundials_nvecserial sundials_sunmatrixdense sundials
   list(APPEND SUNDIALS_LIBRARIES ${SUNDIALS_${lib}})
 endforeach()
 
+# HDF5 output (cb_hdf5_write_table, map --hdf5) with the serial HDF5 C
+# library (Debian's libhdf5-dev: pkg-config module hdf5-serial; plain `hdf5`
+# elsewhere). Optional: ON when found; without it the library is built and
+# cb_hdf5_available() says 0.
+pkg_check_modules(CB_HDF5 QUIET IMPORTED_TARGET hdf5-serial)
+if(NOT CB_HDF5_FOUND)
+  pkg_check_modules(CB_HDF5 QUIET IMPORTED_TARGET hdf5)
+endif()
+option(CAMBOOST_HDF5 "HDF5 output (libhdf5-dev)" ${CB_HDF5_FOUND})
+if(CAMBOOST_HDF5 AND NOT CB_HDF5_FOUND)
+  message(FATAL_ERROR "CAMBOOST_HDF5=ON needs the HDF5 C library (Debian: libhdf5-dev)")
+endif()
+set(CAMBOOST_HDF5_LIBRARIES)
+if(CAMBOOST_HDF5)
+  set(CAMBOOST_HDF5_LIBRARIES PkgConfig::CB_HDF5)
+  set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/output_hdf5.c APPEND PROPERTY
+               COMPILE_DEFINITIONS CAMBOOST_HAVE_HDF5=1)
+endif()
+message(STATUS "camboost: HDF5 output ${CAMBOOST_HDF5}")
+
 # The one version: camboost/version.h is generated from it.
 configure_file(${PROJECT_SOURCE_DIR}/include/camboost/version.h.in
                ${PROJECT_BINARY_DIR}/include/camboost/version.h @ONLY)
@@ -91,6 +111,7 @@ target_include_directories(camboost_objects
 target_link_libraries(camboost_objects PUBLIC GSL::gsl PkgConfig::JANSSON OpenMP::OpenMP_C m)
 target_include_directories(camboost_objects PRIVATE ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(camboost_objects PUBLIC ${SUNDIALS_LIBRARIES})
+target_link_libraries(camboost_objects PUBLIC ${CAMBOOST_HDF5_LIBRARIES})
 
 add_library(camboost_static STATIC $<TARGET_OBJECTS:camboost_objects>)
 add_library(camboost_shared SHARED $<TARGET_OBJECTS:camboost_objects>)
@@ -99,6 +120,7 @@ foreach(lib camboost_static camboost_shared)
   target_include_directories(${lib} PUBLIC ${CAMBOOST_INCLUDE_DIRS})
   target_link_libraries(${lib} PUBLIC GSL::gsl PkgConfig::JANSSON OpenMP::OpenMP_C m)
   target_link_libraries(${lib} PUBLIC ${SUNDIALS_LIBRARIES})
+  target_link_libraries(${lib} PUBLIC ${CAMBOOST_HDF5_LIBRARIES})
 endforeach()
 set_target_properties(camboost_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
@@ -142,6 +164,9 @@ foreach(src ${TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout")
 endforeach()
+if(CAMBOOST_HDF5) # test_hdf5 reads the files back with the HDF5 C API
+  target_compile_definitions(test_hdf5 PRIVATE CAMBOOST_HAVE_HDF5=1)
+endif()
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/test_*.sh)
 foreach(script ${CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
@@ -259,8 +284,21 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/camboost
         PATTERN "__pycache__" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/python/_install.py
         DESTINATION ${CAMBOOST_INSTALL_PYTHONDIR}/camboost)
-# Still to come, beside its own work:
-#   API reference:    install(DIRECTORY <html> DESTINATION ${CMAKE_INSTALL_DOCDIR}/api)
+# The API reference (Doxygen HTML) in share/doc/camboost/api when it has been
+# built into this build tree (`make docs BUILD=...`, or the target `docs`
+# where doxygen is found: cmake --build BUILD --target docs); a plain install
+# needs no doxygen and then has no api/.
+set(CAMBOOST_API_HTML ${PROJECT_BINARY_DIR}/docs/api/html)
+find_program(DOXYGEN_EXECUTABLE doxygen)
+if(DOXYGEN_EXECUTABLE)
+  add_custom_target(docs
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/docs/api
+    COMMAND ${CMAKE_COMMAND} -E env CAMBOOST_DOCS_OUT=${PROJECT_BINARY_DIR}/docs/api
+            ${DOXYGEN_EXECUTABLE} docs/Doxyfile
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMENT "API reference: ${CAMBOOST_API_HTML}/index.html" VERBATIM)
+endif()
+install(DIRECTORY ${CAMBOOST_API_HTML}/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/api OPTIONAL)
 
 # pkg-config: camboost.pc, written at install time so that its prefix is the
 # one installed into (`cmake --install --prefix` included). The static

@@ -5,7 +5,8 @@
 #   make check   build and run the whole test suite (ctest)
 #   make bench   build and run the benchmark
 #   make docs    the API reference (Doxygen) in build/docs/api/html
-#   make install install into PREFIX (default /usr/local; DESTDIR for staging)
+#   make install install into PREFIX (default /usr/local; DESTDIR for staging),
+#                with the API reference when `make docs` has built it
 #   make memcheck the CLI tests under valgrind memcheck (build-memcheck/)
 #   make fuzz    build the libFuzzer targets with clang (build-fuzz/), replay
 #                their corpora and fuzz each for FUZZ_SECONDS (default 60)
@@ -18,6 +19,9 @@ CMAKE_FLAGS ?=
 DEPS    := g++ pkg-config libgsl-dev libjansson-dev libcmocka-dev gnuplot-nox
 # the time-domain model (camboost simulate): SUNDIALS CVODES
 DEPS    += libsundials-dev
+# HDF5 output (map --hdf5, cb_hdf5_write_table; the build goes without it:
+# CMake option CAMBOOST_HDF5)
+DEPS    += libhdf5-dev
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 
 .PHONY: all run check bench docs deps install-pkgs configure build clean memcheck fuzz fuzz-build fuzz-replay

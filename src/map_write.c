@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "camboost/hdf5.h"
 #include "camboost/output.h"
 #include "camboost/units.h"
 #include "fields_impl.h"
@@ -742,6 +743,35 @@ static cb_status write_pictures(const cb_map *map, const cb_model *m, const char
     return CB_OK;
 }
 
+/* map.h5: the "map" table as the group /map, n_q1 x n_p1 (records p1 fastest). */
+static cb_status write_hdf5(const cb_map *map, const cb_model *m, const char *dir,
+                            cb_write_report *rep, cb_error *err)
+{
+    char path[1100];
+    cb_hdf5 *h = NULL;
+    const size_t dims[2] = {(size_t)map->n_q1, (size_t)map->n_p1};
+    cb_status st = cb_path_join(path, sizeof path, dir, "map.h5", err);
+    if (st == CB_OK)
+        st = cb_hdf5_create(path, &h, err);
+    if (st != CB_OK)
+        return st;
+    st = cb_hdf5_write_table(h, "map", &cb_map_fields, map->points, dims[0] * dims[1], dims, 2,
+                             err);
+    if (st == CB_OK)
+        st = cb_hdf5_set_text(h, "map", "design", cb_model_design(m)->name, err);
+    if (st == CB_OK)
+        st = cb_hdf5_set_real(h, "map", "temp_c", map_temp_c(map), err);
+    if (st == CB_OK)
+        st = cb_hdf5_set_real(h, "map", "p3_bar", map_p3_bar(map), err);
+    if (st != CB_OK) {
+        cb_hdf5_abort(h);
+        return st;
+    }
+    if ((st = cb_hdf5_commit(h, err)) == CB_OK)
+        cb_write_report_add(rep, "map.h5");
+    return st;
+}
+
 cb_status cb_map_write(const cb_map *map, const cb_model *m, const char *dir,
                        const cb_write_options *o, cb_write_report *rep, cb_error *err)
 {
@@ -767,6 +797,10 @@ cb_status cb_map_write(const cb_map *map, const cb_model *m, const char *dir,
             return cb_error_set_param(err, CB_ERR_RANGE, range_name[k],
                                       "%s: colour range %g:%g is not min < max", range_name[k],
                                       ranges[k]->min, ranges[k]->max);
+    if (o->hdf5 && !cb_hdf5_available())
+        return cb_error_set_param(err, CB_ERR_INPUT, "write.hdf5",
+                                  "map: HDF5 output: this camboost was built without HDF5 "
+                                  "(libhdf5-dev)");
     cb_status st = check_finite(map, err); /* before anything is written */
     if (st != CB_OK || (st = cb_mkdir(dir, err)) != CB_OK)
         return st;
@@ -783,6 +817,8 @@ cb_status cb_map_write(const cb_map *map, const cb_model *m, const char *dir,
     if ((st = cb_file_commit(&f, err)) != CB_OK)
         return st;
     cb_write_report_add(rep, "map.combi.txt");
+    if (o->hdf5 && (st = write_hdf5(map, m, dir, rep, err)) != CB_OK)
+        return st;
     if (!o->plots)
         return CB_OK;
     if (map->n_p1 < 2 || map->n_q1 < 2) {

@@ -17,6 +17,7 @@
 #include "camboost/fluid.h"
 #include "camboost/forces.h"
 #include "camboost/friction.h"
+#include "camboost/hdf5.h"
 #include "camboost/intensifier.h"
 #include "camboost/leakage.h"
 #include "camboost/model.h"

@@ -165,9 +165,12 @@ typedef struct cb_write_options {
     /* cb_map_write: colour ranges of map_efficiency, map_pressure_ratio and
      * map_q2, the same for two designs set side by side (default: none) */
     cb_plot_range map_efficiency, map_pressure_ratio, map_q2;
+    /* cb_map_write: also map.h5, the map as HDF5 (camboost/hdf5.h; needs
+     * cb_hdf5_available()). Default 0 */
+    int hdf5;
 } cb_write_options;
 
-void cb_write_options_default(cb_write_options *o); /* plots on, no ranges */
+void cb_write_options_default(cb_write_options *o); /* plots on, no ranges, no HDF5 */
 
 #define CB_WRITE_MAX_FILES 32
 

@@ -134,6 +134,10 @@ void cb_map_free(cb_map *map);
  *             tables in Modelica's CombiTable2D text format ("#1", then
  *             `double NAME(n_p1 + 1, n_q1 + 1)`, first column the p1 grid
  *             [Pa], first row the Q1 grid [m3/s]), SI throughout
+ *   map.h5    with o->hdf5: the "map" field table as the HDF5 group /map
+ *             (camboost/hdf5.h), each dataset n_q1 x n_p1 (p1 along the
+ *             last index), the design, temp_c and p3_bar as attributes
+ *             (CB_ERR_INPUT "write.hdf5" when built without HDF5)
  *   map.dat   the grid for gnuplot, a blank line between Q1 rows
  *   map_efficiency, map_pressure_ratio, map_q2, map_regions
  *             (paper figs. 13-16), map_losses (cb_map_losses_plot) as NAME.gp, and NAME.png + NAME.svg

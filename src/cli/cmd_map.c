@@ -18,12 +18,16 @@
 static const char map_help[] =
     "usage: camboost map [-d FILE] [--p1 FROM:TO:N] [--q1 FROM:TO:N] [--p3 BAR] [--temp C]\n"
     "                    [-o DIR] [--threads N] [--step DEG] [--range NAME=MIN:MAX]...\n"
-    "                    [--no-plots] [--quiet] [--json]\n\n"
+    "                    [--hdf5] [--no-plots] [--quiet] [--json]\n\n"
     "Solve the booster over a grid of inlet pressure p1 and inlet flow Q1 (paper\n"
     "§4.1-4.2, figs. 13-16) and write, in DIR:\n"
     "  map.csv              one row per point: status, p2, Q2, Q3, speed, ratios,\n"
     "                       efficiency, ripple, minimum p3, every loss in W, powers,\n"
     "                       operating region\n"
+    "  map.combi.txt        efficiency, pressure ratio, p2 and Q2 tables for\n"
+    "                       Modelica's CombiTable2D (SI units)\n"
+    "  map.h5               with --hdf5: map.csv's columns as HDF5 datasets\n"
+    "                       (n_Q1 x n_p1) with their units\n"
     "  map.dat              the same grid for gnuplot (blank line between Q1 rows)\n"
     "  map_efficiency.*     transformation efficiency p2 Q2 / (p1 Q1)  (fig. 13)\n"
     "  map_pressure_ratio.* pressure increase ratio p2/p1              (fig. 14)\n"
@@ -44,6 +48,7 @@ static const char map_help[] =
     "  --range NAME=MIN:MAX  fixed colour range of a picture, the same for two designs\n"
     "                     set side by side: efficiency (0..1), pressure_ratio, q2\n"
     "                     (L/min); repeat for each picture (default: the data range)\n"
+    "  --hdf5             also write map.h5 (needs a camboost built with HDF5)\n"
     "  --no-plots         data only, no gnuplot scripts or pictures\n"
     "  --quiet            no progress bar\n"
     "  --json             summary as JSON on stdout\n\n"
@@ -56,7 +61,7 @@ typedef struct map_opts {
     cb_map_settings s;
     cb_write_options wo;
     double step_deg;
-    int no_plots, quiet, json;
+    int no_plots, quiet, json, hdf5;
 } map_opts;
 
 /* --p1 in bar, --q1 in L/min, FROM:TO:N. */
@@ -117,6 +122,7 @@ static int parse_map(int argc, char **argv, map_opts *o)
         {"--threads", NULL, CLI_INT, &o->s.threads, 0, 4096},
         {"--step", NULL, CLI_REAL, &o->step_deg, 0.01, 10.0},
         {"--range", NULL, CLI_CUSTOM, &o->wo, .parse = cli_parse_range},
+        {"--hdf5", NULL, CLI_FLAG, &o->hdf5},
         {"--no-plots", NULL, CLI_FLAG, &o->no_plots},
         {"--quiet", NULL, CLI_FLAG, &o->quiet},
         {"--json", NULL, CLI_FLAG, &o->json},
@@ -128,6 +134,9 @@ static int parse_map(int argc, char **argv, map_opts *o)
      * every grid point (cb_conditions_check) before solving any */
     if (!o->outdir[0])
         return cli_fail(CLI_USAGE, "map: -o needs a directory");
+    if (o->hdf5 && !cb_hdf5_available())
+        return cli_fail(CLI_USAGE, "map: --hdf5: this camboost was built without HDF5 "
+                                   "(libhdf5-dev)");
     return CLI_OK;
 }
 
@@ -210,6 +219,7 @@ int cmd_map(int argc, char **argv)
 
     cb_write_options wo = o.wo;
     wo.plots = !o.no_plots;
+    wo.hdf5 = o.hdf5;
     cb_write_report rep;
     if ((rc = cli_lock_dir(o.outdir)) != CLI_OK) {
         /* another run writes there (reported) */
