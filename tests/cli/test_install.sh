@@ -60,6 +60,23 @@ soname=$(readelf -d "$libdir/libcamboost.so" 2>/dev/null | sed -n 's/.*(SONAME).
 [ "$soname" = libcamboost.so.0 ] || { note "SONAME '$soname', want libcamboost.so.0"; ok=0; }
 done_case $ok
 
+# the API reference: installed when the build has it (make docs, or the
+# target docs), every file of it; absent otherwise (a plain install needs no
+# doxygen)
+ok=1
+api_build=$BUILD/docs/api/html
+api_inst=$PREFIX/share/doc/camboost/api
+if [ -f "$api_build/index.html" ]; then
+    [ -f "$api_inst/index.html" ] || { note "the API reference of $api_build is not installed in share/doc/camboost/api"; ok=0; }
+    missing=$(cd "$api_build" && find . -type f | while read -r f; do [ -f "$api_inst/$f" ] || echo "$f"; done | head -5)
+    [ -z "$missing" ] || { note "API reference files not installed: $missing"; ok=0; }
+    grep -q 'cb_point_solve' "$api_inst/index.html" "$api_inst"/*.html 2>/dev/null ||
+        { note "the installed API reference does not document cb_point_solve"; ok=0; }
+else
+    [ ! -e "$api_inst" ] || { note "share/doc/camboost/api installed, but the build has no API reference"; ok=0; }
+fi
+done_case $ok
+
 version=$(sed -n 's/^#define CAMBOOST_VERSION_STRING "\(.*\)"/\1/p' "$PREFIX/include/camboost/version.h")
 dataprefix=$(cd "$PREFIX/share/camboost" && pwd -P)
 
