@@ -6,6 +6,7 @@
 #include "camboost/study.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -459,58 +460,174 @@ static void label_spacing(const cb_map *map, int *every, int *first)
     *first = *every / 8 > 1 ? *every / 8 : 1;
 }
 
-/* Contour table of column `col` at the given levels into datablock name,
- * "x y z flag": flag 1 at the middle point of every segment too short to be
- * sure of a periodic label (gp_label_fn), so that every iso-line carries its
- * value. A segment is buffered until it is known to be long (seg_n = -1:
- * then streamed). */
-static void gp_contour_table(FILE *g, const cb_map *map, const char *name, int col,
-                             const double *lv, int n)
+/* The size of a label's box in pixels (font ',9' with the textbox margins
+ * of gp_frame, measured on the PNG and the SVG, with some room): half width
+ * LABEL_PX_CHAR per character + LABEL_PX_PAD, half height LABEL_PX_HALF_H.
+ * The plot area of a 1000 x 750 map picture is at least PLOT_PX_W x
+ * PLOT_PX_H pixels (about 700 x 500 beside the colour box and above the
+ * key, 900 x 615 for the regions), which turns pixels into axis units. */
+#define LABEL_PX_CHAR 3.2
+#define LABEL_PX_PAD 6.0
+#define LABEL_PX_HALF_H 8.0
+#define PLOT_PX_W 680.0
+#define PLOT_PX_H 480.0
+
+/* printf to g with every '@' of the result replaced by prefix (the gnuplot
+ * names of one contour table: "@_t" is "iso_t"). */
+static void gp_emit(FILE *g, const char *prefix, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+static void gp_emit(FILE *g, const char *prefix, const char *fmt, ...)
 {
-    int every, first;
-    label_spacing(map, &every, &first);
-    const int longseg = first + 2 * (every / 3) + 1;
+    va_list ap;
+    va_start(ap, fmt);
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *m = open_memstream(&buf, &len);
+    if (m) {
+        vfprintf(m, fmt, ap);
+        fclose(m);
+    }
+    va_end(ap);
+    for (const char *c = buf; c && *c; c++)
+        if (*c == '@')
+            fputs(prefix, g);
+        else
+            fputc(*c, g);
+    free(buf);
+}
+
+/* Contour table of column `col` at the given levels into datablock name,
+ * "x y z flag", each segment its own data set (two blank lines, so that
+ * splot draws it as a line, not as the rows of a mesh). With a label format
+ * (label_fmt, not NULL), flag 1 marks where the labels go (gp_labels):
+ *   - every `every` points along a segment (label_spacing), staggered by
+ *     level so that the labels of neighbouring lines do not sit side by
+ *     side, where the label's whole box is inside the axes and overlaps no
+ *     label placed before it;
+ *   - on a segment that got none that way (one along the border), and
+ *     first of all on the segments too short to be sure of a periodic
+ *     place (so that those take their place before the long ones), the
+ *     point nearest its middle whose label fits inside without
+ *     overlap; else the one nearest its middle whose label, moved inside,
+ *     overlaps none; else, unless a label of its level sits close by (the
+ *     pieces of one iso-line cut by the inoperable corner), the one nearest
+ *     its middle that fits inside, else its middle: every iso-line carries
+ *     its value.
+ * gp_labels keeps every box inside the axes: a label of the last kind is
+ * moved in by less than its half size, so it still touches its line. */
+static void gp_contour_table(FILE *g, const cb_map *map, const char *name, int col,
+                             const double *lv, int nlv, double step, const char *label_fmt)
+{
+    const char *n = name + 1; /* "$iso": the names iso_t, iso_lab, ... */
     fprintf(g, "set contour base\nunset surface\nset cntrparam linear\n"
                "set cntrparam levels discrete ");
-    for (int k = 0; k < n; k++)
+    for (int k = 0; k < nlv; k++)
         fprintf(g, "%s%.10g", k ? "," : "", lv[k]);
-    /* then each contour segment becomes its own data set (two blank lines),
-     * so splot draws it as a line, not as the rows of a mesh */
-    fprintf(g, "\nset table %s_t\nsplot 'map.dat' using 1:2:%d with lines notitle\nunset table\n"
-               "unset contour\nset surface\n"
-               "array seg_pt[%d]\nseg_n = 0\n"
-               "set print %s\n"
-               "do for [i = 1:|%s_t|] {\n"
-               "  line = %s_t[i]\n"
-               "  if (words(line) == 0) {\n"
-               "    if (seg_n > 0) { do for [k = 1:seg_n] { print seg_pt[k] . (k == int((seg_n + 1) / 2) ? ' 1' : ' 0') } }\n"
-               "    seg_n = 0\n    print ''\n    print ''\n"
-               "  } else { if (line[1:1] eq '#') { print line } else {\n"
-               "    if (seg_n < 0) { print line . ' 0' } else { seg_n = seg_n + 1; seg_pt[seg_n] = line }\n"
-               "    if (seg_n == %d) { do for [k = 1:seg_n] { print seg_pt[k] . ' 0' }; seg_n = -1 }\n"
-               "  } }\n"
-               "}\n"
-               "if (seg_n > 0) { do for [k = 1:seg_n] { print seg_pt[k] . (k == int((seg_n + 1) / 2) ? ' 1' : ' 0') } }\n"
-               "set print\n",
-            name, col, longseg, name, name, name, longseg);
+    gp_emit(g, n,
+            "\nset table $@_t\nsplot 'map.dat' using 1:2:%d with lines notitle\nunset table\n"
+            "unset contour\nset surface\n"
+            "@_n = |$@_t|\narray @_lab[@_n + 1]\ndo for [i = 1:@_n + 1] { @_lab[i] = 0 }\n",
+            col);
+    if (label_fmt && nlv > 0) {
+        int every, first;
+        label_spacing(map, &every, &first);
+        /* a segment of fewer points may miss every periodic place */
+        const int longseg = first + 2 * (every / 3) + 1;
+        const double x0 = map->p1[0] / CB_BAR, x1 = map->p1[map->n_p1 - 1] / CB_BAR;
+        const double y0 = map->q1[0] / CB_LPM, y1 = map->q1[map->n_q1 - 1] / CB_LPM;
+        const double xs = (x1 - x0) / PLOT_PX_W, ys = (y1 - y0) / PLOT_PX_H;
+        gp_emit(g, n,
+                "# labels: the half width (axis units) of the label of level z, inside the axes\n"
+                "@_hw(z) = (%g * strlen(sprintf('%s', z)) + %g) * %.10g\n"
+                "@_hh = %g * %.10g\n"
+                "@_in(x, y, z) = x >= %.10g + @_hw(z) && x <= %.10g - @_hw(z) && "
+                "y >= %.10g + @_hh && y <= %.10g - @_hh\n"
+                "@_cx(x, z) = x < %.10g + @_hw(z) ? %.10g + @_hw(z) : "
+                "(x > %.10g - @_hw(z) ? %.10g - @_hw(z) : x)\n"
+                "@_cy(y) = y < %.10g + @_hh ? %.10g + @_hh : (y > %.10g - @_hh ? %.10g - @_hh : y)\n",
+                LABEL_PX_CHAR, label_fmt, LABEL_PX_PAD, xs, LABEL_PX_HALF_H, ys, x0, x1, y0, y1,
+                x0, x0, x1, x1, y0, y0, y1, y1);
+        gp_emit(g, n,
+                "# the labels placed (centres, half widths); table line jj's x y z; free: no overlap\n"
+                "array @_px[@_n + 1]\narray @_py[@_n + 1]\narray @_pw[@_n + 1]\narray @_pz[@_n + 1]\n"
+                "@_np = 0\n"
+                "@_XYZ = \"x = real(word($@_t[jj], 1)); y = real(word($@_t[jj], 2)); "
+                "z = real(word($@_t[jj], 3))\"\n"
+                "@_FREE = \"@_fr = 1; do for [q = 1:@_np] { if (abs(@_cx(x, z) - @_px[q]) < @_hw(z) + "
+                "@_pw[q] && abs(@_cy(y) - @_py[q]) < 2 * @_hh) { @_fr = 0 } }\"\n"
+                "@_PLACE = \"@_lab[jj] = 1; @_np = @_np + 1; @_px[@_np] = @_cx(x, z); "
+                "@_py[@_np] = @_cy(y); @_pw[@_np] = @_hw(z); @_pz[@_np] = z\"\n"
+                "# the label of a segment (lines @_s.. of @_k points) that has none yet\n"
+                "@_FALLBACK = \"@_mid = @_s + int((@_k - 1) / 2); @_best = -1; @_bd = 1e9; @_fb = -1; "
+                "@_fd = 1e9; @_any = -1; @_ad = 1e9; "
+                "do for [j = @_s:@_s + @_k - 1] { jj = j; eval @_XYZ; eval @_FREE; @_d = abs(j - @_mid); "
+                "if (@_in(x, y, z) && @_d < @_ad) { @_any = j; @_ad = @_d }; "
+                "if (@_fr && @_d < @_fd) { @_fb = j; @_fd = @_d }; "
+                "if (@_in(x, y, z) && @_fr && @_d < @_bd) { @_best = j; @_bd = @_d } }; "
+                "@_near = 0; if (@_best < 0 && @_fb < 0) { jj = @_s; eval @_XYZ; "
+                "do for [q = 1:@_np] { if (abs(@_pz[q] - z) <= 1e-9 * abs(z) + 1e-12 && "
+                "abs(@_cx(x, z) - @_px[q]) < 8 * @_pw[q] && abs(@_cy(y) - @_py[q]) < 16 * @_hh) "
+                "{ @_near = 1 } } }; "
+                "if (@_best < 0) { @_best = @_fb >= 0 ? @_fb : (@_any >= 0 ? @_any : @_mid) }; "
+                "if (@_near == 0) { jj = @_best; eval @_XYZ; eval @_PLACE }\"\n"
+                "# pass 1: the segments too short for a periodic label get theirs first\n"
+                "array @_len[@_n + 1]\n"
+                "@_k = 0\n@_s = 0\n"
+                "do for [i = 1:@_n + 1] {\n"
+                "  line = ''\n"
+                "  if (i <= @_n) { line = $@_t[i] }\n"
+                "  if (words(line) > 0 && line[1:1] ne '#') {\n"
+                "    if (@_k == 0) { @_s = i }\n"
+                "    @_k = @_k + 1\n"
+                "  } else { if (words(line) == 0 && @_k > 0) {\n"
+                "    @_len[@_s] = @_k\n"
+                "    if (@_k < %d) { eval @_FALLBACK }\n"
+                "    @_k = 0\n"
+                "  } }\n"
+                "}\n"
+                "# pass 2: periodic labels along the longer ones, the fallback where none fits\n"
+                "@_k = 0\n@_s = 0\n@_has = 0\n"
+                "do for [i = 1:@_n + 1] {\n"
+                "  line = ''\n"
+                "  if (i <= @_n) { line = $@_t[i] }\n"
+                "  if (words(line) > 0 && line[1:1] ne '#') {\n"
+                "    if (@_k == 0) { @_s = i }\n"
+                "    if (@_len[@_s] >= %d) {\n"
+                "      jj = i\n      eval @_XYZ\n"
+                "      if (@_k %% %d == %d + %d * (int(floor((z - (%.10g)) / %.10g + 0.5)) %% 3) && "
+                "@_in(x, y, z)) {\n"
+                "        eval @_FREE\n"
+                "        if (@_fr) { eval @_PLACE; @_has = 1 }\n"
+                "      }\n"
+                "    }\n"
+                "    @_k = @_k + 1\n"
+                "  } else { if (words(line) == 0 && @_k > 0) {\n"
+                "    if (@_has == 0 && @_len[@_s] >= %d) { eval @_FALLBACK }\n"
+                "    @_k = 0; @_has = 0\n"
+                "  } }\n"
+                "}\n",
+                longseg, longseg, every, first, every / 3, lv[0], step > 0.0 ? step : 1.0,
+                longseg);
+    }
+    gp_emit(g, n,
+            "set print $@\n"
+            "do for [i = 1:@_n] {\n"
+            "  line = $@_t[i]\n"
+            "  if (words(line) == 0) { print ''; print '' } else {\n"
+            "    if (line[1:1] eq '#') { print line } else { print sprintf('%%s %%d', line, @_lab[i]) } }\n"
+            "}\n"
+            "set print\n");
 }
 
-/* Labels along the iso-lines of datablock `name` (levels l0 + k*step), the
- * first one staggered by level so that the labels of neighbouring lines do
- * not sit side by side; and the middle of each short segment (flag $4). */
-static void gp_label_fn(FILE *g, const cb_map *map, const char *name, double l0, double step)
-{
-    int every, first;
-    label_spacing(map, &every, &first);
-    fprintf(g, "lab_%s(i, z, mid) = mid == 1 || int(i) %% %d == %d + %d * (int(floor((z - (%.10g)) / %.10g + 0.5)) %% 3)\n",
-            name + 1, every, first, every / 3, l0, step);
-}
-
+/* The labels of gp_contour_table's datablock `name` (flag $4), each box
+ * inside the axes. */
 static void gp_labels(FILE *g, const char *name, const char *fmt, const char *color, int three_d)
 {
-    fprintf(g, "%s using (lab_%s(column(0), $3, $4) ? $1 : NaN):2:%s(sprintf('%s', $3)) "
-               "with labels boxed font ',9' tc rgb '%s' notitle",
-            name, name + 1, three_d ? "3:" : "", fmt, color);
+    gp_emit(g, name + 1,
+            "$@ using ($4 > 0 ? @_cx($1, $3) : NaN):(@_cy($2)):%s(sprintf('%s', $3)) "
+            "with labels boxed font ',9' tc rgb '%s' notitle",
+            three_d ? "3:" : "", fmt, color);
 }
 
 /* gnuplot functions rgb(c), R(c), G(c), B(c): the colour of region c. */
@@ -578,9 +695,9 @@ static void plot_filled(FILE *g, const filled_spec *sp, const cb_map *map, const
     gp_region_colors(g);
     fprintf(g, "set cblabel '%s'\n", sp->cblabel);
     if (nl > 0)
-        gp_contour_table(g, map, "$iso", sp->col, lv, nl);
+        gp_contour_table(g, map, "$iso", sp->col, lv, nl, step, sp->label_fmt);
     if (mark)
-        gp_contour_table(g, map, "$mark", sp->col, &sp->mark, 1);
+        gp_contour_table(g, map, "$mark", sp->col, &sp->mark, 1, step, NULL);
     fprintf(g,
             "set view map\n"
             "# the same smooth colour in the PNG and the SVG: 3 x 3 polygons per grid cell\n"
@@ -596,8 +713,6 @@ static void plot_filled(FILE *g, const filled_spec *sp, const cb_map *map, const
         fprintf(g, "set bmargin 5.5\nset key at screen 0.45, screen 0.05 center center horizontal maxrows 1 box width 1 samplen 3\n");
     else
         fprintf(g, "set key off\n");
-    if (nl > 0)
-        gp_label_fn(g, map, "$iso", lv[0], step);
     fprintf(g, "splot 'map.dat' using 1:2:%d with pm3d notitle", sp->fill_col);
     if (overlay) /* pixels: one rectangle per cell, not a bitmap an SVG viewer blurs */
         fprintf(g, ", \\\n      'map.dat' using 1:2:(0):(R($3)):(G($3)):(B($3)):"
@@ -629,8 +744,7 @@ static void plot_regions(FILE *g, const cb_map *map, const char *conds)
         nl = nice_levels(lo, hi, 10, lv, 64, &step);
     gp_frame(g, map, "Operating regions, minimum p_3 against cavitation", conds);
     if (nl > 0) {
-        gp_contour_table(g, map, "$p3", 7, lv, nl);
-        gp_label_fn(g, map, "$p3", lv[0], step);
+        gp_contour_table(g, map, "$p3", 7, lv, nl, step, "%g bar");
     }
     gp_region_colors(g);
     fprintf(g, "set key inside right bottom opaque box width 1 spacing 1.2\n"
