@@ -22,6 +22,8 @@ DEPS    += libsundials-dev
 # HDF5 output (map --hdf5, cb_hdf5_write_table; the build goes without it:
 # CMake option CAMBOOST_HDF5)
 DEPS    += libhdf5-dev
+# the Python package's numpy path, tested by make check (skipped without it)
+DEPS    += python3-numpy
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 
 .PHONY: all run check bench docs deps install-pkgs configure build clean memcheck fuzz fuzz-build fuzz-replay

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # The Python package (python/camboost) over the build tree's shared library:
 # python/tests/test_camboost.py (its values against the CLI's --json, design
-# keys, errors, calculators, the README example), then the package as
-# installed into a temporary prefix, finding the installed library by
-# itself and solving the same point as the installed CLI.
-# Skipped (exit 0) only when python3 is absent.
+# keys, errors, calculators, the README example) and test_numpy.py (results
+# as numpy arrays), run twice: with python3 and numpy hidden (the standard
+# library only: columns are lists), and with an interpreter that has numpy
+# (/usr/bin/python3 first; the numpy part is skipped, said so, when none
+# has it); then the package as installed into a temporary prefix, finding
+# the installed library by itself and solving the same point as the
+# installed CLI. Skipped (exit 0) only when python3 is absent.
 set -u
 . "$(dirname "$0")/lib.sh"
 cli_test_init python "$@"
@@ -26,16 +29,40 @@ if grep -q '^CAMBOOST_SANITIZE:BOOL=ON' "$BUILD/CMakeCache.txt" 2>/dev/null; the
 fi
 
 # ---- the unit tests, with the build tree's library ---------------------------------
-ok=1
-if ! (cd "$TMP" && CAMBOOST_LIB=$LIB CAMBOOST_CLI=$BIN CAMBOOST_SOURCE=$SRC \
-        PYTHONPATH=$SRC/python/tests:$SRC/python PYTHONDONTWRITEBYTECODE=1 \
-        python3 -m unittest -v test_camboost) >"$TMP/unittest.log" 2>&1; then
-    note "python/tests/test_camboost.py failed:"
-    cat "$TMP/unittest.log" >&2
-    ok=0
+# unittests NAME PYTHON [PATH...] [VAR=VALUE...]: python/tests/test_camboost.py
+# and test_numpy.py with interpreter PYTHON, PATH first on its module path
+unittests() {
+    local name=$1 py=$2 path="" ok=1
+    shift 2
+    while [ $# -gt 0 ] && [ "${1#*=}" = "$1" ]; do path=$path$1:; shift; done
+    if ! (cd "$TMP" && env CAMBOOST_LIB="$LIB" CAMBOOST_CLI="$BIN" CAMBOOST_SOURCE="$SRC" \
+            PYTHONPATH="$path$SRC/python/tests:$SRC/python" PYTHONDONTWRITEBYTECODE=1 "$@" \
+            "$py" -m unittest -v test_camboost test_numpy) >"$TMP/unittest-$name.log" 2>&1; then
+        note "python/tests with $py ($name) failed:"
+        cat "$TMP/unittest-$name.log" >&2
+        ok=0
+    fi
+    local skipped
+    skipped=$(sed -n 's/^OK (skipped=\([0-9]*\))$/\1/p' "$TMP/unittest-$name.log")
+    echo "$name ($py): $(grep -E '^Ran [0-9]+ tests' "$TMP/unittest-$name.log"), ${skipped:-0} skipped"
+    done_case $ok
+}
+# the standard-library path: python3 with numpy hidden (a module that fails
+# to import in its place), so that the columns are lists
+mkdir -p "$TMP/no-numpy/numpy"
+echo 'raise ImportError("numpy hidden by test_python.sh")' >"$TMP/no-numpy/numpy/__init__.py"
+unittests lists python3 "$TMP/no-numpy"
+# the numpy path: the first interpreter that has numpy (Debian's python3-numpy
+# is for /usr/bin/python3, which need not be the python3 on PATH)
+numpy_py=""
+for py in /usr/bin/python3 "$(command -v python3)"; do
+    if [ -x "$py" ] && "$py" -c 'import numpy' 2>/dev/null; then numpy_py=$py; break; fi
+done
+if [ -n "$numpy_py" ]; then
+    unittests numpy "$numpy_py" CAMBOOST_EXPECT_NUMPY=1
+else
+    echo "python: numpy part SKIPPED: no python3 with numpy (Debian: python3-numpy)"
 fi
-grep -E '^Ran [0-9]+ tests' "$TMP/unittest.log"
-done_case $ok
 
 # ---- the installed package finds the installed library ---------------------------
 PREFIX=$TMP/prefix
