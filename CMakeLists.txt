@@ -62,6 +62,8 @@ find_package(OpenMP REQUIRED COMPONENTS C)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+# NLopt for design optimisation (camboost optimize)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 # SUNDIALS CVODES (CVODE with quadratures; Debian's libsundials-dev, 6.4:
 # no CMake package config there, so the libraries one by one) for the
@@ -91,6 +93,7 @@ target_include_directories(camboost_objects
 target_link_libraries(camboost_objects PUBLIC GSL::gsl PkgConfig::JANSSON OpenMP::OpenMP_C m)
 target_include_directories(camboost_objects PRIVATE ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(camboost_objects PUBLIC ${SUNDIALS_LIBRARIES})
+target_link_libraries(camboost_objects PUBLIC PkgConfig::NLOPT)
 
 add_library(camboost_static STATIC $<TARGET_OBJECTS:camboost_objects>)
 add_library(camboost_shared SHARED $<TARGET_OBJECTS:camboost_objects>)
@@ -99,6 +102,7 @@ foreach(lib camboost_static camboost_shared)
   target_include_directories(${lib} PUBLIC ${CAMBOOST_INCLUDE_DIRS})
   target_link_libraries(${lib} PUBLIC GSL::gsl PkgConfig::JANSSON OpenMP::OpenMP_C m)
   target_link_libraries(${lib} PUBLIC ${SUNDIALS_LIBRARIES})
+  target_link_libraries(${lib} PUBLIC PkgConfig::NLOPT)
 endforeach()
 set_target_properties(camboost_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 

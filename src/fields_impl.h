@@ -43,4 +43,6 @@ extern const cb_field_table cb_diff_param_fields, cb_diff_design_fields, cb_diff
 
 extern const cb_field_table cb_evaluation_fields, cb_duty_point_fields; /* src/duty.c */
 
+extern const cb_field_table cb_optimize_summary_fields, cb_optimize_history_fields, cb_optimize_constraint_fields, cb_optimize_pareto_fields, cb_optimize_free_fields; /* src/optimize_write.c */
+
 #endif

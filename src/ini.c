@@ -178,6 +178,17 @@ static int is_name(const char *s)
     return 1;
 }
 
+/* A key may also hold '.': study files name design keys "section.key". */
+static int is_key(const char *s)
+{
+    if (!*s)
+        return 0;
+    for (; *s; s++)
+        if (!is_name_char(*s) && *s != '.')
+            return 0;
+    return 1;
+}
+
 static char *trim(char *s, char *end)
 {
     while (s < end && is_space(*s))
@@ -270,8 +281,8 @@ static cb_status key_line(parser *ps, char *s, int indented, int line,
     char *key = trim(s, eq);
     if (!key[0])
         return SYNTAX("%s:%d: syntax error: no key before '='", ps->origin, line);
-    if (!is_name(key))
-        return SYNTAX("%s:%d: syntax error: key '%s' (letters, digits, '_' and '-')",
+    if (!is_key(key))
+        return SYNTAX("%s:%d: syntax error: key '%s' (letters, digits, '_', '-' and '.')",
                       ps->origin, line, key);
     if (!ps->section)
         return SYNTAX("%s:%d: key '%s' before any [section]", ps->origin, line, key);

@@ -10,7 +10,8 @@
  *                        (a comment may follow after whitespace); names are
  *                        letters, digits, '_' and '-'
  *   key = value          a key of the current section; the key is letters,
- *                        digits, '_' and '-'; the value runs to the end of
+ *                        digits, '_', '-' and '.' (a study file's design
+ *                        keys are "section.key"); the value runs to the end of
  *                        the line or to a ';' or '#' preceded by whitespace
  *                        (an inline comment); surrounding whitespace is
  *                        dropped, nothing else (no quotes, no escapes)

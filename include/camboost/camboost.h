@@ -21,6 +21,7 @@
 #include "camboost/intensifier.h"
 #include "camboost/leakage.h"
 #include "camboost/model.h"
+#include "camboost/optimize.h"
 #include "camboost/params.h"
 #include "camboost/point.h"
 #include "camboost/report.h"

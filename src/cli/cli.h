@@ -34,6 +34,7 @@ int cmd_calc(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_fields(int argc, char **argv);
 int cmd_diff(int argc, char **argv);
+int cmd_optimize(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
 
 /* --range NAME=MIN:MAX (map, run): a picture's fixed colour range into the
