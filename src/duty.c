@@ -463,7 +463,7 @@ static const cb_field duty_point_rows[] = {
     DF(p1, "p1_bar", "bar", CB_BAR, 0.0, "inlet pressure"),
     DF(q1, "q1_lpm", "L/min", CB_LPM, 0.0, "inlet flow"),
     DF(p3, "p3_bar", "bar", CB_BAR, 0.0, "low-pressure port"),
-    DF(temp, "temp_c", "degC", 1.0, CB_ZERO_CELSIUS_K, "oil temperature"),
+    DF(temp, "temp_c", "degC", 1.0, -CB_ZERO_CELSIUS_K, "oil temperature"),
     DF(weight, "weight", "", 1.0, 0.0, "share of the duty as given (the evaluation normalises the weights)"),
 };
 

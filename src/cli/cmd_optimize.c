@@ -40,19 +40,20 @@ static void print_text(const cb_optimize_result *r, const char *best_path,
     printf("optimize: objective %s, %d evaluations, %d combination%s\n",
            cb_field_text(t, cb_field_find(t, "objective"), r), r->evaluations, r->ncombos,
            r->ncombos == 1 ? "" : "s");
-    printf("  reference %.6g %s%s\n", r->reference_value, unit,
+    printf("  reference %.6g%s%s%s\n", r->reference_value, unit[0] ? " " : "", unit,
            r->reference_feasible ? "" : " (does not meet the constraints)");
     if (!r->found) {
         printf("  %s\n", r->message);
         return;
     }
-    printf("  best      %.6g %s (evaluation %d)\n", r->best_value, unit, r->best_index);
+    printf("  best      %.6g%s%s (evaluation %d)\n", r->best_value, unit[0] ? " " : "", unit,
+           r->best_index);
     const cb_field_table *c = cb_field_table_find("optimize_constraint");
     for (int k = 0; k < r->nconstraints; k++) {
         const cb_optimize_constraint_row *row = &r->constraints[k];
-        printf("  constraint %-24s %12.6g (limit %.6g %s) %s\n", row->name,
+        printf("  constraint %-24s %12.6g (limit %.6g%s%s) %s\n", row->name,
                cb_field_value(c, cb_field_find(c, "value"), row),
-               cb_field_value(c, cb_field_find(c, "limit"), row), row->unit,
+               cb_field_value(c, cb_field_find(c, "limit"), row), row->unit[0] ? " " : "", row->unit,
                row->satisfied ? "ok" : "BROKEN");
     }
     if (best_path)
