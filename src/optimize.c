@@ -346,6 +346,8 @@ cb_status cb_optimize_load(const char *path, cb_optimize_settings *out, cb_error
         s->progress = out->progress;
         s->progress_ctx = out->progress_ctx;
         s->threads = out->threads;
+        s->map_p1 = out->map_p1;
+        s->map_q1 = out->map_q1;
         *out = *s;
     }
     free(s);

@@ -352,7 +352,7 @@ static cb_status write_convergence(const cb_optimize_result *r, const char *dir,
     snprintf(body, sizeof body,
              "%s"
              "set datafile missing '?'\n"
-             "set title \"Convergence: %s (%s then %s)\"\n"
+             "set title \"Convergence: %s (%s then %s)\" noenhanced\n"
              "set xlabel 'evaluation'\nset ylabel '%s'\nset key bottom right\n"
              "plot 'convergence.dat' using 1:2 with points pt 7 ps 0.5 lc rgb '#9999aa' "
              "title 'feasible candidate', \\\n"
@@ -437,6 +437,10 @@ static cb_status write_compare(const cb_optimize_result *r, const char *dir,
     ds.maps = 1;
     ds.step = r->settings.step;
     ds.map.threads = r->settings.threads;
+    if (r->settings.map_p1.n > 0)
+        ds.map.p1 = r->settings.map_p1;
+    if (r->settings.map_q1.n > 0)
+        ds.map.q1 = r->settings.map_q1;
     cb_design *a = malloc(sizeof *a);
     if (!a)
         return cb_error_set(err, CB_ERR_NOMEM, "out of memory");

@@ -58,6 +58,7 @@
 #include "camboost/duty.h"
 #include "camboost/output.h"
 #include "camboost/status.h"
+#include "camboost/study.h"
 
 CB_BEGIN_DECLS
 
@@ -119,6 +120,8 @@ typedef struct cb_optimize_settings {
     double limit[CB_OPT_C_COUNT];
     double ratio_target;
     int threads;                    /* the diff maps' threads (0: every core) */
+    cb_grid map_p1, map_q1;         /* grid of the side-by-side maps (n 0: the
+                                       map defaults, cb_map_settings_default) */
     /* progress: called after each evaluation with 1 (optional) */
     void (*progress)(void *ctx, size_t n);
     void *progress_ctx;

@@ -10,7 +10,7 @@
 
 static const char optimize_help[] =
     "usage: camboost optimize -c STUDY.ini [-o DIR] [--json] [--threads N] [--quiet]\n"
-    "                         [--no-plots]\n\n"
+    "                         [--no-plots] [--p1 FROM:TO:N] [--q1 FROM:TO:N]\n\n"
     "Optimise a design over its duty cycle: the free keys of the study file within\n"
     "their bounds, every combination of its integer choices, an objective\n"
     "(duty-weighted efficiency, mass, envelope, outlet ripple or a weighted sum) and\n"
@@ -27,9 +27,22 @@ static const char optimize_help[] =
     "  --json             print the result as JSON\n"
     "  --threads N        map worker threads of the side-by-side maps (default: every core)\n"
     "  --quiet            no progress bar\n"
-    "  --no-plots         with -o: data only, no gnuplot scripts or pictures\n";
+    "  --no-plots         with -o: data only, no gnuplot scripts or pictures\n"
+    "  --p1 FROM:TO:N     side-by-side maps: inlet pressure grid in bar (default 50:400:41)\n"
+    "  --q1 FROM:TO:N     side-by-side maps: inlet flow grid in L/min (default 2:80:41)\n";
 
 static void on_progress(void *ctx, size_t n) { progress_add(ctx, n); }
+
+/* --p1 in bar, --q1 in L/min, FROM:TO:N (as `map`). */
+static int parse_grid(const char *opt, const char *text, void *target)
+{
+    cb_error err;
+    if (cb_grid_parse(text, strcmp(opt, "--p1") == 0 ? CB_BAR : CB_LPM, target, &err) != CB_OK)
+        return cli_fail(CLI_USAGE, "optimize: %s %s", opt, err.message);
+    if (((cb_grid *)target)->n > 1000)
+        return cli_fail(CLI_USAGE, "optimize: %s '%s': N is above 1000", opt, text);
+    return CLI_OK;
+}
 
 static void print_text(const cb_optimize_result *r, const char *best_path,
                        const cb_write_report *rep, const char *outdir)
@@ -74,6 +87,7 @@ int cmd_optimize(int argc, char **argv)
     }
     const char *config = NULL, *outdir = NULL;
     int json = 0, quiet = 0, no_plots = 0, threads = 0;
+    cb_grid p1 = {0.0, 0.0, 0}, q1 = {0.0, 0.0, 0};
     const cli_opt opts[] = {
         {"--config", "-c", CLI_TEXT, &config},
         {"--output", "-o", CLI_TEXT, &outdir},
@@ -81,6 +95,8 @@ int cmd_optimize(int argc, char **argv)
         {"--json", NULL, CLI_FLAG, &json},
         {"--quiet", NULL, CLI_FLAG, &quiet},
         {"--no-plots", NULL, CLI_FLAG, &no_plots},
+        {"--p1", NULL, CLI_CUSTOM, &p1, .parse = parse_grid},
+        {"--q1", NULL, CLI_CUSTOM, &q1, .parse = parse_grid},
     };
     int rc = cli_parse("optimize", argc, argv, opts, sizeof opts / sizeof opts[0]);
     if (rc != CLI_OK)
@@ -99,6 +115,8 @@ int cmd_optimize(int argc, char **argv)
     }
     cb_error err;
     s->threads = threads;
+    s->map_p1 = p1;
+    s->map_q1 = q1;
     if (cb_optimize_load(config, s, &err) != CB_OK) {
         free(s);
         free(r);
