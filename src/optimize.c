@@ -421,7 +421,9 @@ static void margins_of(const opt_ctx *c, const cb_evaluation *e, double *value, 
 {
     const cb_optimize_settings *s = c->s;
     const double t = s->ratio_target;
-    const double worst = fmax(fabs(e->ratio_min / t - 1.0), fabs(e->ratio_max / t - 1.0));
+    /* without a target (no ratio constraint) the deviation is not defined */
+    const double worst = t > 0.0 ? fmax(fabs(e->ratio_min / t - 1.0), fabs(e->ratio_max / t - 1.0))
+                                 : NAN;
     value[CB_OPT_C_RATIO] = worst;
     margin[CB_OPT_C_RATIO] = (worst - s->limit[CB_OPT_C_RATIO]) / s->limit[CB_OPT_C_RATIO];
     value[CB_OPT_C_PRESSURE_ANGLE] = e->max_pressure_angle;

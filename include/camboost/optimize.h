@@ -17,6 +17,7 @@
  * never sees a NaN or an infinity. The best feasible candidate over every
  * combination is kept. The random generator is seeded (nlopt_srand) before
  * each stage from the study's seed, so a run is reproducible bit for bit.
+ * NLopt's generator is global: run one optimisation at a time per process.
  *
  * Study file (docs: README "Optimisation"):
  *
