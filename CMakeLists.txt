@@ -62,6 +62,8 @@ find_package(OpenMP REQUIRED COMPONENTS C)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+# NLopt for design optimisation (camboost optimize)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 # SUNDIALS CVODES (CVODE with quadratures; Debian's libsundials-dev, 6.4:
 # no CMake package config there, so the libraries one by one) for the
@@ -112,6 +114,7 @@ target_link_libraries(camboost_objects PUBLIC GSL::gsl PkgConfig::JANSSON OpenMP
 target_include_directories(camboost_objects PRIVATE ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(camboost_objects PUBLIC ${SUNDIALS_LIBRARIES})
 target_link_libraries(camboost_objects PUBLIC ${CAMBOOST_HDF5_LIBRARIES})
+target_link_libraries(camboost_objects PUBLIC PkgConfig::NLOPT)
 
 add_library(camboost_static STATIC $<TARGET_OBJECTS:camboost_objects>)
 add_library(camboost_shared SHARED $<TARGET_OBJECTS:camboost_objects>)
@@ -121,6 +124,7 @@ foreach(lib camboost_static camboost_shared)
   target_link_libraries(${lib} PUBLIC GSL::gsl PkgConfig::JANSSON OpenMP::OpenMP_C m)
   target_link_libraries(${lib} PUBLIC ${SUNDIALS_LIBRARIES})
   target_link_libraries(${lib} PUBLIC ${CAMBOOST_HDF5_LIBRARIES})
+  target_link_libraries(${lib} PUBLIC PkgConfig::NLOPT)
 endforeach()
 set_target_properties(camboost_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 

@@ -24,6 +24,8 @@ DEPS    += libsundials-dev
 DEPS    += libhdf5-dev
 # the Python package's numpy path, tested by make check (skipped without it)
 DEPS    += python3-numpy
+# design optimisation (camboost optimize): NLopt
+DEPS    += libnlopt-dev
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 
 .PHONY: all run check bench docs deps install-pkgs configure build clean memcheck fuzz fuzz-build fuzz-replay
