@@ -18,6 +18,8 @@ CMAKE_FLAGS ?=
 DEPS    := g++ pkg-config libgsl-dev libjansson-dev libcmocka-dev gnuplot-nox
 # the time-domain model (camboost simulate): SUNDIALS CVODES
 DEPS    += libsundials-dev
+# sweeps over several machines (camboost sweep under mpirun): Open MPI
+DEPS    += libopenmpi-dev openmpi-bin
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 
 .PHONY: all run check bench docs deps install-pkgs configure build clean memcheck fuzz fuzz-build fuzz-replay

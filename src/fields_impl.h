@@ -43,4 +43,6 @@ extern const cb_field_table cb_diff_param_fields, cb_diff_design_fields, cb_diff
 
 extern const cb_field_table cb_evaluation_fields, cb_duty_point_fields; /* src/duty.c */
 
+extern const cb_field_table cb_sweep_effect_fields, cb_sweep_sensitivity_fields; /* src/sweep_write.c */
+
 #endif

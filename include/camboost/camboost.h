@@ -15,6 +15,7 @@
 #include "camboost/diff.h"
 #include "camboost/distributor.h"
 #include "camboost/duty.h"
+#include "camboost/sweep.h"
 #include "camboost/fluid.h"
 #include "camboost/forces.h"
 #include "camboost/friction.h"

@@ -35,6 +35,7 @@ int cmd_run(int argc, char **argv);
 int cmd_fields(int argc, char **argv);
 int cmd_diff(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
 
 /* --range NAME=MIN:MAX (map, run): a picture's fixed colour range into the
  * cb_write_options at target (cmd_map.c). */

@@ -26,6 +26,7 @@ static const cli_command commands[] = {
     {"compare", "simulate bench measurements and report the errors (eq. 15, table 1)", cmd_compare},
     {"calc", "sub-model calculators: oil, bearing, orifice, overlap, ring", cmd_calc},
     {"diff", "compare two designs: parameters, key numbers, maps on shared scales", cmd_diff},
+    {"sweep", "design of experiments over design keys (factorial, LHS, Sobol; OpenMP/MPI)", cmd_sweep},
     {"run", "the full default study of a design into a directory with index.html", cmd_run},
     {"fields", "reference of every reported value (names, units, meaning)", cmd_fields},
 };
