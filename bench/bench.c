@@ -137,6 +137,8 @@ static void simulate_figures(const cb_model *m, int reps)
     printf("\n");
 }
 
+static void sweep_throughput(void); /* the sweep helper's figures, at the end */
+
 int main(void)
 {
     cb_library_init();
@@ -201,6 +203,46 @@ int main(void)
         cb_model_free(x);
     }
     printf("  linear growth means a constant cost per step\n");
+    sweep_throughput();
     cb_model_free(m);
     return 0;
+}
+
+/* Sweep throughput (camboost/sweep.h): a 24-design Latin hypercube over the
+ * stroke and the head diameter at 1 deg, each design over the default duty
+ * (3 points): the cost of one design (variant + model build + duty points)
+ * and designs per second on 1 and on every core. */
+static void sweep_throughput(void)
+{
+    static cb_sweep_settings s;
+    cb_sweep_settings_default(&s);
+    s.method = CB_SWEEP_LHS;
+    s.samples = 24;
+    cb_error err;
+    if (cb_param_range_parse("cam.stroke_mm", "6:10", &s.range[0], &err) != CB_OK ||
+        cb_param_range_parse("piston.head_diameter_mm", "22:27", &s.range[1], &err) != CB_OK) {
+        fprintf(stderr, "bench: sweep: %s\n", err.message);
+        return;
+    }
+    s.nkeys = 2;
+    const int cores = omp_get_num_procs();
+    const int threads[2] = {1, cores > 1 ? 2 : 1};
+    printf("\nsweep (24-design LHS, 1 deg, 3 duty points per design)\n");
+    for (int k = 0; k < 2; k++) {
+        s.threads = threads[k];
+        double t[3];
+        for (int rep = 0; rep < 3; rep++) {
+            cb_sweep_result r;
+            const double t0 = now();
+            if (cb_sweep_run(&s, &r, &err) != CB_OK) {
+                fprintf(stderr, "bench: sweep: %s\n", err.message);
+                return;
+            }
+            t[rep] = now() - t0;
+            cb_sweep_free(&r);
+        }
+        const double tm = median(t, 3);
+        printf("  %d thread%s  %8.1f designs/s  %8.2f ms per design (wall)\n", threads[k],
+               threads[k] == 1 ? " " : "s", s.samples / tm, 1e3 * tm / s.samples);
+    }
 }

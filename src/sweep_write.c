@@ -315,6 +315,7 @@ static cb_status plot_effects(const cb_sweep_result *r, const char *dir, cb_writ
         return cb_error_set(err, CB_ERR_NOMEM, "sweep: out of memory");
     size_t len = (size_t)snprintf(body, cap,
                                   "set datafile separator ','\n"
+                                  "set termoption noenhanced\n"
                                   "set multiplot layout %d,%d title \"Main effects on the "
                                   "duty-weighted efficiency (%zu designs)\" font ',13'\n"
                                   "unset key\nset ylabel 'mean efficiency'\n",
