@@ -757,6 +757,7 @@ int cb_sweep_mpi_init(int *argc, char ***argv)
     return 0;
 }
 void cb_sweep_mpi_finalize(void) {}
+void cb_sweep_mpi_abort(int code) { (void)code; }
 int cb_sweep_mpi_available(void) { return 0; }
 int cb_sweep_mpi_rank(void) { return 0; }
 #endif

@@ -56,6 +56,12 @@ void cb_sweep_mpi_finalize(void)
     initialised_here = 0;
 }
 
+void cb_sweep_mpi_abort(int code)
+{
+    if (sweep_mpi_active())
+        MPI_Abort(MPI_COMM_WORLD, code);
+}
+
 int sweep_mpi_active(void)
 {
     int flag = 0, fin = 0;

@@ -162,6 +162,9 @@ long cb_sweep_best(const cb_sweep_result *r);
  * Without MPI built in both are no-ops. */
 int cb_sweep_mpi_init(int *argc, char ***argv);
 void cb_sweep_mpi_finalize(void);
+/* Stop every rank (MPI_Abort with code): for a rank that fails while the
+ * others are in cb_sweep_run waiting for it. A no-op without MPI running. */
+void cb_sweep_mpi_abort(int code);
 /* 1 when camboost was built with MPI. */
 int cb_sweep_mpi_available(void);
 /* This process's rank in MPI_COMM_WORLD when MPI is initialised with more

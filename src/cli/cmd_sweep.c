@@ -101,10 +101,17 @@ static int run_sweep(int argc, char **argv)
     s.resume = o.resume;
     const int root = cb_sweep_mpi_rank() == 0;
     if (root) {
-        if ((rc = cli_lock_dir(o.outdir)) != CLI_OK)
+        /* the other ranks wait in cb_sweep_run for this one: a failure here
+         * stops them all */
+        if ((rc = cli_lock_dir(o.outdir)) != CLI_OK) {
+            cb_sweep_mpi_abort(rc);
             return rc;
-        if (cb_path_join(s.journal, sizeof s.journal, o.outdir, "sweep.journal", &err) != CB_OK)
-            return cli_fail_err(CLI_USAGE, &err);
+        }
+        if (cb_path_join(s.journal, sizeof s.journal, o.outdir, "sweep.journal", &err) != CB_OK) {
+            rc = cli_fail_err(CLI_USAGE, &err);
+            cb_sweep_mpi_abort(rc);
+            return rc;
+        }
     }
     const size_t n = cb_sweep_count(&s, &err);
     progress *bar = root ? progress_start("sweep", n, o.quiet) : NULL;

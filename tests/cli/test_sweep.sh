@@ -84,7 +84,7 @@ done_case $ok
 # a real interruption: SIGKILL once a few designs are journalled (skipped
 # when the run ends first), then --resume
 ok=1
-sed 's/^step_deg = 4$/step_deg = 0.5/' "$TMP/s.ini" >"$TMP/fine.ini"
+sed 's/^step_deg = 4$/step_deg = 1/' "$TMP/s.ini" >"$TMP/fine.ini"
 "${CB_MEMCHECK[@]}" "$BIN" sweep -c "$TMP/fine.ini" -o "$TMP/k" --threads 1 --quiet --no-plots >/dev/null 2>&1 &
 pid=$!
 for _ in $(seq 1 400); do
