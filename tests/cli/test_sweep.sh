@@ -127,7 +127,12 @@ case $(basename "$BIN") in
         ok=1
         as_root=()
         [ "$(id -u)" -eq 0 ] && as_root=(--allow-run-as-root)
-        OMPI_MCA_rmaps_base_oversubscribe=1 timeout 120 mpirun "${as_root[@]}" --oversubscribe -n 2 \
+        # Open MPI does not free its own allocations at MPI_Finalize (its
+        # operation tables, its plugins): in a sanitizer build LeakSanitizer
+        # would fail the run on them, so leak checking is off for the ranks
+        # here (camboost's own leaks are checked by the serial runs above)
+        ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+            timeout 120 mpirun "${as_root[@]}" --oversubscribe -x ASAN_OPTIONS -n 2 \
             "$BIN" sweep -c "$TMP/s.ini" -o "$TMP/m" --threads 1 --quiet --no-plots --json \
             >"$TMP/mout" 2>"$TMP/merr"
         mrc=$?
