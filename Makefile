@@ -26,6 +26,8 @@ DEPS    += libhdf5-dev
 DEPS    += python3-numpy
 # design optimisation (camboost optimize): NLopt
 DEPS    += libnlopt-dev
+# sweeps over several machines (camboost sweep under mpirun): Open MPI
+DEPS    += libopenmpi-dev openmpi-bin
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 
 .PHONY: all run check bench docs deps install-pkgs configure build clean memcheck fuzz fuzz-build fuzz-replay

@@ -96,6 +96,7 @@ const cb_field_table *const *cb_field_tables(size_t *n)
         &cb_evaluation_fields, &cb_duty_point_fields,
         &cb_calibrate_param_fields, &cb_calibrate_corr_fields, &cb_calibrate_table1_fields, &cb_calibrate_loo_fields, &cb_calibrate_fields,
         &cb_optimize_summary_fields, &cb_optimize_history_fields, &cb_optimize_constraint_fields, &cb_optimize_pareto_fields, &cb_optimize_free_fields,
+        &cb_sweep_effect_fields, &cb_sweep_sensitivity_fields,
     };
     if (n)
         *n = sizeof tables / sizeof tables[0];

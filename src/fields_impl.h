@@ -45,5 +45,6 @@ extern const cb_field_table cb_calibrate_param_fields, cb_calibrate_corr_fields,
 extern const cb_field_table cb_evaluation_fields, cb_duty_point_fields; /* src/duty.c */
 
 extern const cb_field_table cb_optimize_summary_fields, cb_optimize_history_fields, cb_optimize_constraint_fields, cb_optimize_pareto_fields, cb_optimize_free_fields; /* src/optimize_write.c */
+extern const cb_field_table cb_sweep_effect_fields, cb_sweep_sensitivity_fields; /* src/sweep_write.c */
 
 #endif
