@@ -67,7 +67,6 @@ typedef struct sweep_reader {
     cb_sweep_settings *s;
     int design_line;
     int vary_seen;
-    char vary_section[64]; /* the design section of the current [vary-SECTION] */
 } sweep_reader;
 
 static cb_status sweep_item(void *user, const cb_ini_item *it, const char *dir, cb_error *err)
@@ -89,24 +88,15 @@ static cb_status vary_item(void *user, const cb_ini_item *it, const char *dir, c
     sweep_reader *r = user;
     if (!it->key) {
         r->vary_seen = it->line;
-        const char *dash = strchr(it->section, '-');
-        if (!dash)
-            return cb_error_set_param(err, CB_ERR_INPUT, "vary",
-                                      "[vary]: name the design section the keys belong to, "
-                                      "e.g. [vary-cam] with stroke_mm = 6:10:3 for "
-                                      "cam.stroke_mm (an INI key holds no '.')");
-        snprintf(r->vary_section, sizeof r->vary_section, "%s", dash + 1);
         return CB_OK;
     }
     cb_sweep_settings *s = r->s;
-    char name[CB_PARAM_NAME_MAX + 64];
-    snprintf(name, sizeof name, "%s.%s", r->vary_section, it->key);
     if (s->nkeys >= CB_SWEEP_KEYS_MAX)
-        return cb_error_set_param(err, CB_ERR_RANGE, name, "[%s] %s: more than %d varied keys",
-                                  it->section, it->key, CB_SWEEP_KEYS_MAX);
-    cb_status st = cb_param_range_parse(name, it->value, &s->range[s->nkeys], err);
+        return cb_error_set_param(err, CB_ERR_RANGE, it->key, "[vary] %s: more than %d varied keys",
+                                  it->key, CB_SWEEP_KEYS_MAX);
+    cb_status st = cb_param_range_parse(it->key, it->value, &s->range[s->nkeys], err);
     if (st != CB_OK)
-        return cb_error_prefix(err, "[%s] ", it->section);
+        return cb_error_prefix(err, "[vary] ");
     s->range_line[s->nkeys++] = it->line;
     return CB_OK;
 }
@@ -149,10 +139,10 @@ cb_status cb_sweep_load(const char *path, cb_sweep_settings *out, cb_error *err)
     s->threads = out->threads;
     s->progress = out->progress;
     s->progress_ctx = out->progress_ctx;
-    sweep_reader rd = {s, 0, 0, ""};
+    sweep_reader rd = {s, 0, 0};
     cb_study_section secs[] = {
         {.name = "sweep", .handler = sweep_item, .user = &rd},
-        {.name = "vary", .prefix = 1, .handler = vary_item, .user = &rd},
+        {.name = "vary", .handler = vary_item, .user = &rd},
         cb_duty_section(dr),
     };
     cb_status st = cb_study_file_read(path, secs, sizeof secs / sizeof secs[0], err);
@@ -167,7 +157,7 @@ cb_status cb_sweep_load(const char *path, cb_sweep_settings *out, cb_error *err)
     }
     if (st == CB_OK && s->nkeys == 0)
         st = cb_error_set_param(err, CB_ERR_INPUT, "vary",
-                                "%s: no key to vary (a [vary-SECTION] section with KEY = RANGE lines)",
+                                "%s: no key to vary (a [vary] section with SECTION.KEY = RANGE lines)",
                                 path);
     for (int k = 0; st == CB_OK && k < s->nkeys; k++) {
         if (s->method == CB_SWEEP_FACTORIAL && s->range[k].nlevels == 0)

@@ -228,18 +228,18 @@ static void bad_file(const char *text, const char *const *parts)
 static void bad_sweep_files_name_file_line_and_key(void **state)
 {
     (void)state;
-    bad_file("[sweep]\nmethod = lhs\nsampels = 5\n[vary-cam]\nstroke_mm = 6:8\n",
+    bad_file("[sweep]\nmethod = lhs\nsampels = 5\n[vary]\ncam.stroke_mm = 6:8\n",
              (const char *const[]){":3:", "sampels", "samples", NULL});
-    bad_file("[sweep]\nmethod = lhs\n[vary-cam]\nstroke_mm = 6:800\n",
+    bad_file("[sweep]\nmethod = lhs\n[vary]\ncam.stroke_mm = 6:800\n",
              (const char *const[]){":4:", "cam.stroke_mm", "800", NULL});
-    bad_file("[sweep]\n[vary-cam]\nstroke_mm = 6:8\n",
+    bad_file("[sweep]\n[vary]\ncam.stroke_mm = 6:8\n",
              (const char *const[]){":3:", "cam.stroke_mm", "levels", NULL});
-    bad_file("[sweep]\nmethod = halton\n[vary-cam]\nstroke_mm = 6:8\n",
+    bad_file("[sweep]\nmethod = halton\n[vary]\ncam.stroke_mm = 6:8\n",
              (const char *const[]){":2:", "method", "halton", NULL});
-    bad_file("[sweep]\n[vary-machine]\npistons = 3,x\n",
+    bad_file("[sweep]\n[vary]\nmachine.pistons = 3,x\n",
              (const char *const[]){":3:", "machine.pistons", "'x'", NULL});
     bad_file("[sweep]\nmethod = lhs\n", (const char *const[]){"no key to vary", NULL});
-    bad_file("[sweep]\n[vary-cam]\nstroke_mm = 6,8\n[duty-a]\np1_bar = 200\n",
+    bad_file("[sweep]\n[vary]\ncam.stroke_mm = 6,8\n[duty-a]\np1_bar = 200\n",
              (const char *const[]){"q1_lpm", NULL});
 }
 
@@ -252,7 +252,7 @@ static void sweep_file_sets_what_it_says(void **state)
     assert_true(fd >= 0);
     close(fd);
     write_file(path, "[sweep]\nmethod = sobol\nsamples = 9\nstep_deg = 2\n"
-                     "[vary-cam]\nstroke_mm = 6:10\n[vary-machine]\npistons = 3,5\n"
+                     "[vary]\ncam.stroke_mm = 6:10\nmachine.pistons = 3,5\n"
                      "[duty-full]\np1_bar = 150\nq1_lpm = 12\n");
     cb_sweep_settings *s = settings(CB_SWEEP_FACTORIAL, 0);
     cb_error err = CB_ERROR_INIT;

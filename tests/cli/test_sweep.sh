@@ -18,13 +18,11 @@ cat >"$TMP/s.ini" <<'EOF'
 [sweep]
 method = factorial
 step_deg = 4
-[vary-cam]
-stroke_mm = 6,10
-[vary-machine]
-pistons = 3,5
-[vary-piston]
-head_diameter_mm = 10,22,26
-foot_diameter_mm = 15,15.5
+[vary]
+cam.stroke_mm = 6,10
+machine.pistons = 3,5
+piston.head_diameter_mm = 10,22,26
+piston.foot_diameter_mm = 15,15.5
 EOF
 
 # ---- help ---------------------------------------------------------------------
@@ -87,8 +85,10 @@ ok=1
 sed 's/^step_deg = 4$/step_deg = 1/' "$TMP/s.ini" >"$TMP/fine.ini"
 "${CB_MEMCHECK[@]}" "$BIN" sweep -c "$TMP/fine.ini" -o "$TMP/k" --threads 1 --quiet --no-plots >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 1 400); do
-    [ -f "$TMP/k/sweep.journal" ] && [ "$(wc -l <"$TMP/k/sweep.journal")" -ge 4 ] && break
+journalled=0
+for _ in $(seq 1 2000); do
+    [ -f "$TMP/k/sweep.journal" ] && journalled=$(wc -l <"$TMP/k/sweep.journal")
+    [ "$journalled" -ge 4 ] && break
     kill -0 $pid 2>/dev/null || break
     sleep 0.01
 done
@@ -98,7 +98,10 @@ wait $pid 2>/dev/null
 if [ $killed -eq 1 ]; then
     run sweep -c "$TMP/fine.ini" -o "$TMP/k" --threads 2 --quiet --no-plots --resume --json
     [ "$rc" -eq 0 ] || { note "--resume after SIGKILL: exit $rc: $err"; ok=0; }
-    grep -q '"resumed": 0,' "$TMP/out" && { note "--resume after SIGKILL resumed nothing"; ok=0; }
+    # at least the designs journalled before the kill (header + 3 rows) are taken
+    if [ "$journalled" -ge 4 ]; then
+        grep -q '"resumed": 0,' "$TMP/out" && { note "--resume after SIGKILL resumed nothing"; ok=0; }
+    fi
     run sweep -c "$TMP/fine.ini" -o "$TMP/k2" --threads 2 --quiet --no-plots
     cmp -s "$TMP/k/sweep.csv" "$TMP/k2/sweep.csv" || { note "sweep.csv after kill + resume differs from a full run"; ok=0; }
 else
@@ -145,23 +148,23 @@ case $(basename "$BIN") in
 esac
 
 # ---- bad sweep files -----------------------------------------------------------
-printf '[sweep]\nmethod = factorial\nstep = 2\n[vary-cam]\nstroke_mm = 6,8\n' >"$TMP/b1.ini"
+printf '[sweep]\nmethod = factorial\nstep = 2\n[vary]\ncam.stroke_mm = 6,8\n' >"$TMP/b1.ini"
 run sweep -c "$TMP/b1.ini" -o "$TMP/b"
 expect_usage_error "unknown key" "b1.ini:3" "unknown key 'step'" "step_deg"
 
-printf '[sweep]\nmethod = factorial\n[vary-cam]\nstroke_mm = 6:8\n' >"$TMP/b2.ini"
+printf '[sweep]\nmethod = factorial\n[vary]\ncam.stroke_mm = 6:8\n' >"$TMP/b2.ini"
 run sweep -c "$TMP/b2.ini" -o "$TMP/b"
 expect_usage_error "factorial without levels" "b2.ini:4" "cam.stroke_mm" "levels"
 
-printf '[sweep]\nmethod = lhs\n[vary-cam]\nstroke_mm = 6:800\n' >"$TMP/b3.ini"
+printf '[sweep]\nmethod = lhs\n[vary]\ncam.stroke_mm = 6:800\n' >"$TMP/b3.ini"
 run sweep -c "$TMP/b3.ini" -o "$TMP/b"
 expect_usage_error "value out of range" "b3.ini:4" "cam.stroke_mm" "allowed range"
 
 printf '[sweep]\nmethod = lhs\n[vary]\nstroke_mm = 6:8\n' >"$TMP/b4.ini"
 run sweep -c "$TMP/b4.ini" -o "$TMP/b"
-expect_usage_error "[vary] without a section" "b4.ini:3" "[vary-cam]"
+expect_usage_error "[vary] key without a section" "b4.ini:4" "stroke_mm" "section.key"
 
-printf '[sweep]\nmethod = lhs\n[vary-cam]\nstrok_mm = 6:8\n' >"$TMP/b5.ini"
+printf '[sweep]\nmethod = lhs\n[vary]\ncam.strok_mm = 6:8\n' >"$TMP/b5.ini"
 run sweep -c "$TMP/b5.ini" -o "$TMP/b"
 expect_usage_error "unknown design key" "b5.ini:4" "strok_mm" "did you mean 'stroke_mm'"
 
