@@ -153,15 +153,21 @@ static void fill_outputs(point_eval *e, cb_point *p)
     p->pressure_ratio = p->p2 / p->p1;
     p->flow_ratio = p->q1 > 0.0 ? p->q2 / p->q1 : 0.0;
     const double r = m->t->area_annulus / m->t->area_foot;
+    /* eq. 14 in the machine's direction: the delivered port's p Q over the
+     * feeding port's (P3 not counted, so below 1 for the booster even
+     * without losses, and above 1 for a lossless reducer, whose P3
+     * supplies Q1 - Q2); the total efficiency counts every port. The
+     * lossless eq. 14 at the same p1, p3 follows from (p1 - p3) D_M =
+     * (p2 - p3) D_P: booster (p3/r + p1 - p3)/p1, reducer the inverse. */
+    const double ideal_boost = (p->p3 / r + (p->p1 - p->p3)) / p->p1;
     if (e->dir == 0) {
         p->efficiency = p->p2 * p->q2 / (p->p1 * p->q1);
-        p->efficiency_ideal = (p->p3 / r + (p->p1 - p->p3)) / p->p1;
+        p->efficiency_ideal = ideal_boost;
     } else {
-        /* reducer: P3 supplies (Q1 - Q2) at p3, an input like the feed;
-         * the useful output is p1 Q1 (ideal 1) */
-        p->efficiency = p->power_in > 0.0 ? p->p1 * p->q1 / p->power_in : 0.0;
-        p->efficiency_ideal = 1.0;
+        p->efficiency = p->p2 * p->q2 > 0.0 ? p->p1 * p->q1 / (p->p2 * p->q2) : 0.0;
+        p->efficiency_ideal = 1.0 / ideal_boost;
     }
+    p->efficiency_total = p->power_in > 0.0 ? p->power_out / p->power_in : 0.0;
     /* below the cavitation pressure the quasi-static value is the suction
      * the flow would need, not a pressure the oil can hold */
     p->min_chamber_pressure = isfinite(e->min_fill) ? fmax(e->min_fill, e->p_cav) : p->p3;

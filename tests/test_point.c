@@ -238,6 +238,7 @@ static void test_lossless_booster_is_the_ideal_transformer(void **state)
                 assert_rel(p.q3, c.q1 - c.q1 / r, TOL_IDEAL);
                 assert_rel(p.efficiency, eta, TOL_IDEAL);
                 assert_rel(p.efficiency_ideal, eta, TOL_IDEAL);
+                assert_rel(p.efficiency_total, 1.0, TOL_IDEAL);
                 assert_rel(p.pressure_ratio, p2 / c.p1, TOL_IDEAL);
                 assert_rel(p.flow_ratio, 1.0 / r, TOL_IDEAL);
                 assert_rel(p.speed_rpm, c.q1 / s.motor_displacement * 60.0, TOL_IDEAL);
@@ -250,10 +251,12 @@ static void test_lossless_booster_is_the_ideal_transformer(void **state)
 /* Turned the other way the same machine reduces pressure and multiplies
  * flow (paper §2.2): P2 feeds at p2 with Q2 and P1 delivers p1 = p3 +
  * (p2 - p3)/r at Q1 = r Q2, P3 supplying the difference (Q3 = -(r - 1) Q2).
- * The reducer efficiency p1 Q1 / (p2 Q2 + p3 Q3_supplied) is then exactly 1
- * (energy conservation), as is its ideal value; the block turns backwards
- * (omega < 0). Grid: p2 100..900 bar, Q2 1..15 L/min, p3 0..40 bar,
- * TOL_IDEAL. */
+ * The total efficiency over all ports, p1 Q1 / (p2 Q2 + p3 Q3_supplied), is
+ * then exactly 1 (energy conservation); eq. 14 in the reducer's direction,
+ * p1 Q1 / (p2 Q2) = r p1 / p2, is above 1 by the P3 power it leaves out and
+ * is the inverse of the booster's lossless eq. 14 at the same p1, p3; the
+ * block turns backwards (omega < 0). Grid: p2 100..900 bar, Q2 1..15 L/min,
+ * p3 0..40 bar, TOL_IDEAL. */
 static void test_lossless_reducer_is_the_ideal_transformer_backwards(void **state)
 {
     (void)state;
@@ -272,11 +275,55 @@ static void test_lossless_reducer_is_the_ideal_transformer_backwards(void **stat
                 assert_rel(p.q2, c.q2, TOL_IDEAL);
                 assert_rel(p.q1, r * c.q2, TOL_IDEAL);
                 assert_rel(p.q3, -(r - 1.0) * c.q2, TOL_IDEAL);
-                assert_rel(p.efficiency, 1.0, TOL_IDEAL);
-                assert_rel(p.efficiency_ideal, 1.0, TOL_IDEAL);
+                const double p1 = c.p3 + (c.p2 - c.p3) / r;
+                assert_rel(p.efficiency, r * p1 / c.p2, TOL_IDEAL);
+                assert_rel(p.efficiency_ideal, p1 / (c.p3 / r + p1 - c.p3), TOL_IDEAL);
+                assert_rel(p.efficiency_total, 1.0, TOL_IDEAL);
                 assert_rel(p.power_in, p.power_out, TOL_IDEAL);
                 assert_true(p.omega < 0.0);
                 assert_int_equal(p.reverse, 1);
+            }
+}
+
+/* A booster and a reducer at mirrored points: the booster fed at (p1, Q1)
+ * delivers (p2, Q2); the reducer fed at that (p2, Q2) delivers (p1', Q1').
+ * Without losses the round trip gives back (p1, Q1), so the product of the
+ * two eq. 14 efficiencies, p1' Q1' / (p1 Q1), is 1 and each total efficiency
+ * is 1. With every loss both passes lose: p1' < p1 and Q1' < Q1, the
+ * product and each total efficiency are below 1, each eq. 14 below its
+ * lossless value. Points: p1 100..300 bar x Q1 10..40 L/min. */
+static void test_booster_and_reducer_at_mirrored_points(void **state)
+{
+    (void)state;
+    const double p1s[] = {100, 200, 300}, q1s[] = {10, 20, 40};
+    for (int lossy = 0; lossy <= 1; lossy++)
+        for (size_t i = 0; i < 3; i++)
+            for (size_t j = 0; j < 3; j++) {
+                cb_conditions cb = booster(p1s[i], q1s[j], 20);
+                cb.losses = lossy ? CB_LOSS_ALL : 0u;
+                const cb_point b = solve(&cb);
+                assert_status(&b, CB_POINT_OK);
+                cb_conditions cr = reducer(b.p2 / CB_BAR, b.q2 / CB_LPM, 20);
+                cr.losses = cb.losses;
+                const cb_point rd = solve(&cr);
+                assert_status(&rd, CB_POINT_OK);
+                const double trip = b.efficiency * rd.efficiency;
+                assert_rel(trip, rd.p1 * rd.q1 / (b.p1 * b.q1), 1e-12);
+                if (!lossy) {
+                    assert_rel(rd.p1, b.p1, TOL_IDEAL);
+                    assert_rel(rd.q1, b.q1, TOL_IDEAL);
+                    assert_rel(trip, 1.0, TOL_IDEAL);
+                    assert_rel(b.efficiency_total, 1.0, TOL_IDEAL);
+                    assert_rel(rd.efficiency_total, 1.0, TOL_IDEAL);
+                    continue;
+                }
+                assert_true(rd.p1 < b.p1 && rd.q1 < b.q1 && trip < 1.0);
+                const cb_point *pts[2] = {&b, &rd};
+                for (int k = 0; k < 2; k++) {
+                    const cb_point *p = pts[k];
+                    assert_true(p->efficiency_total > 0.0 && p->efficiency_total < 1.0);
+                    assert_true(p->efficiency < p->efficiency_ideal);
+                }
             }
 }
 
@@ -1103,9 +1150,10 @@ static void test_known_quantities_echoed_and_volume_conserved_at_every_status(vo
         fail_msg("%d of %d points:%s", n_bad, n, bad);
 }
 
-/* Efficiency is a ratio of output to input power, between 0 and 1 at every
- * point of any status (booster: at most eta_ideal < 1; reducer: at most 1),
- * and the port flows are magnitudes >= 0 (point.h). What it guards: a
+/* The total efficiency is a ratio of output to input power, between 0 and
+ * 1 at every point of any status; eq. 14 is between 0 and its lossless
+ * value (booster: eta_ideal < 1; reducer: 1 / the booster's, above 1) at
+ * a solved point and 0 at any other; and the port flows are magnitudes >= 0 (point.h). What it guards: a
  * point the search could not settle must not be filled from the trial state
  * where it stopped ("no made-up numbers"): e.g. a reducer fed 0.01 bar
  * above p3 = 0 (inoperable: nothing to drive it), or the bench form (Q1,
@@ -1125,7 +1173,11 @@ static void test_efficiency_and_flows_physical_at_every_status(void **state)
     cs[6].p2 = 2500 * CB_BAR;
     for (size_t i = 0; i < sizeof cs / sizeof *cs; i++) {
         const cb_point p = solve(&cs[i]);
-        if (!(p.efficiency >= 0.0 && p.efficiency <= 1.0 && p.q1 >= 0.0 && p.q2 >= 0.0)) {
+        const int solved = p.status == CB_POINT_OK || p.status == CB_POINT_COUNTERPRODUCTIVE ||
+                           p.status == CB_POINT_CAVITATING;
+        const double eta_max = solved ? p.efficiency_ideal : 0.0;
+        if (!(p.efficiency >= 0.0 && p.efficiency <= eta_max && p.efficiency_total >= 0.0 &&
+              p.efficiency_total <= 1.0 && p.q1 >= 0.0 && p.q2 >= 0.0)) {
             char buf[400];
             describe(&p, buf, sizeof buf);
             fail_msg("efficiency %g, Q1 %g, Q2 %g L/min at %s", p.efficiency, p.q1 / CB_LPM,
@@ -1278,6 +1330,7 @@ int main(void)
         cmocka_unit_test(test_lossless_reducer_is_the_ideal_transformer_backwards),
         cmocka_unit_test(test_power_balance_closes_over_the_booster_map),
         cmocka_unit_test(test_power_balance_closes_over_the_reducer_map),
+        cmocka_unit_test(test_booster_and_reducer_at_mirrored_points),
         cmocka_unit_test(test_more_friction_lowers_pressure_ratio_and_efficiency),
         cmocka_unit_test(test_higher_p3_raises_min_chamber_pressure_by_dp3),
         cmocka_unit_test(test_more_leakage_lowers_delivered_flow),

@@ -77,7 +77,7 @@ static void test_random_designs_never_give_non_finite_results(void **state)
             counts[p.status]++;
             const double v[] = {p.p1, p.p2, p.p3, p.q1, p.q2, p.q3, p.omega, p.speed_rpm,
                                 p.pressure_ratio, p.flow_ratio, p.efficiency,
-                                p.efficiency_ideal, p.q1_ripple_pct, p.q2_ripple_pct,
+                                p.efficiency_ideal, p.efficiency_total, p.q1_ripple_pct, p.q2_ripple_pct,
                                 p.min_p3, p.min_chamber_pressure, p.power_in, p.power_out,
                                 p.balance_error, cb_losses_total(&p.losses),
                                 p.bearing_radial_load, p.bearing_axial_load};
@@ -88,8 +88,11 @@ static void test_random_designs_never_give_non_finite_results(void **state)
             if (p.status != CB_POINT_OK)
                 continue;
             assert_true(fabs(p.balance_error) < 5e-3);
-            if (!(p.efficiency >= 0.0 && p.efficiency <= 1.0))
-                fail_msg("efficiency %g at an ok point: np %d nl %d form %d rev %d p1 %g p2 %g p3 %g q1 %g q2 %g bar/Lpm, power in %g out %g", p.efficiency, d.pistons, d.lobes, (int)c.form, c.reverse, p.p1 / 1e5, p.p2 / 1e5, p.p3 / 1e5, p.q1 * 6e4, p.q2 * 6e4, p.power_in, p.power_out);
+            /* eq. 14 is bounded by its lossless value (above 1 for a reducer,
+             * whose P3 supply it does not count); the total efficiency by 1 */
+            if (!(p.efficiency >= 0.0 && p.efficiency <= p.efficiency_ideal * (1.0 + 1e-9) &&
+                  p.efficiency_total >= 0.0 && p.efficiency_total <= 1.0))
+                fail_msg("efficiency %g (ideal %g, total %g) at an ok point: np %d nl %d form %d rev %d p1 %g p2 %g p3 %g q1 %g q2 %g bar/Lpm, power in %g out %g", p.efficiency, p.efficiency_ideal, p.efficiency_total, d.pistons, d.lobes, (int)c.form, c.reverse, p.p1 / 1e5, p.p2 / 1e5, p.p3 / 1e5, p.q1 * 6e4, p.q2 * 6e4, p.power_in, p.power_out);
             for (int i = 0; i < CB_LOSS_COUNT; i++)
                 assert_true(cb_loss_value(&p.losses, i) >= 0.0);
         }

@@ -111,10 +111,16 @@ typedef struct cb_point {
     double speed_rpm;          /* |omega| in rpm */
     double pressure_ratio;     /* p2/p1 */
     double flow_ratio;         /* q2/q1 */
-    double efficiency;         /* booster: eq. 14, p2 Q2 / (p1 Q1); reducer:
-                                  p1 Q1 / (p2 Q2 + p3 Q3 supplied); 0 when
-                                  inoperable */
-    double efficiency_ideal;   /* lossless value at the same p1, p3 */
+    double efficiency;         /* transformation efficiency, paper eq. 14 in
+                                  the machine's direction: booster
+                                  p2 Q2 / (p1 Q1), reducer p1 Q1 / (p2 Q2)
+                                  (P3's flow not counted; a reducer's can
+                                  exceed 1); 0 when inoperable */
+    double efficiency_ideal;   /* lossless eq. 14 at the same p1, p3:
+                                  booster (p3/r + p1 - p3)/p1, reducer its
+                                  inverse */
+    double efficiency_total;   /* power_out / power_in over all ports (P3
+                                  included); 1 when lossless, both ways */
     double q2_ripple_pct;      /* P2 flow ripple, +-% of the mean */
     double q1_ripple_pct;      /* P1 flow ripple (the delivery of a reducer) */
     double min_p3;             /* Pa: lowest p3 keeping filling chambers above p_cav */
