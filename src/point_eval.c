@@ -37,8 +37,9 @@ void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c)
     e->rho = cb_fluid_density(&m->fluid, tk, c->p3);
     e->nu = cb_fluid_kinematic_viscosity(&m->fluid, tk, c->p3);
     e->mu = cb_fluid_dynamic_viscosity(&m->fluid, tk, c->p3);
-    e->nu0 = cb_fluid_kinematic_viscosity(&m->fluid, tk, 0.0);
-    e->nu_factor = cb_leak_ring(1.0, 1.0, e->nu0, m->d.leak_exponent);
+    /* the ring leakage (eq. 12) at the same oil as every other sub-model:
+     * the temperature of the conditions and p3 (docs/model.md §8.5) */
+    e->nu_factor = cb_leak_ring(1.0, 1.0, e->nu, m->d.leak_exponent);
     e->p_cav = cb_fluid_cavitation_pressure(&m->fluid);
     if (e->losses & CB_LOSS_FRICTION) {
         e->frb = (point_friction){&m->rb, e->mu, m->d.rb_scale};
@@ -49,7 +50,7 @@ void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c)
 
 double point_ring(const point_eval *e, double alpha, double dp)
 {
-    return alpha * dp * e->nu_factor; /* = cb_leak_ring(alpha, dp, nu0, x) */
+    return alpha * dp * e->nu_factor; /* = cb_leak_ring(alpha, dp, nu, x) */
 }
 
 /* Mean leakage of every path at the trial pressures (eq. 12) and the leak
@@ -62,7 +63,7 @@ static void leaks(point_eval *e)
         const cb_leak_rings r = {d->head_ring_alpha, d->foot_ring_alpha,
                                  d->dist_alpha_13, d->dist_alpha_23,
                                  d->dist_alpha_21, d->leak_exponent};
-        cb_leak_paths_mean(&r, e->m->share, e->m->np, e->p, e->nu0, &l);
+        cb_leak_paths_mean(&r, e->m->share, e->m->np, e->p, e->nu, &l);
     }
     e->q13 = l.q13;
     e->q23 = l.q23;

@@ -141,7 +141,7 @@ typedef struct point_eval {
     unsigned losses;
     int dir;             /* 0 forward, 1 reverse */
     double sign;         /* +1 forward, -1 reverse */
-    double rho, nu, mu, nu0, nu_factor, beta[4], p_cav;
+    double rho, nu, mu, nu_factor, beta[4], p_cav;
     double load_scale;   /* N: largest port pressure difference x A_annulus */
     cb_piston_geometry geom;
     point_friction frb, fpb;
@@ -168,7 +168,7 @@ typedef struct point_eval {
 void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c);
 
 /* eq. 12, one ring or land of coefficient alpha across dp, at the oil's
- * viscosity (= cb_leak_ring(alpha, dp, nu0, x)). */
+ * viscosity at p3 (= cb_leak_ring(alpha, dp, nu, x)). */
 double point_ring(const point_eval *e, double alpha, double dp);
 
 /* Volume exchanged at a switch (into the machine from port `to`). The P3

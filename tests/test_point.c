@@ -486,6 +486,43 @@ static void test_more_leakage_lowers_delivered_flow(void **state)
     cb_model_free(m);
 }
 
+/* The rings and lands leak through the same oil as every other sub-model:
+ * the viscosity the point reports (at the temperature and p3, docs/model.md
+ * §8.5). The P1 -> P3 path carries only p1 - p3 (head ring on P1, foot ring
+ * from a head on P1 to a foot on P3, land), fixed in the (p1, Q1) form, so
+ * changing the Barus coefficient (0 -> 50 1/GPa) scales it by exactly the
+ * ratio of the reported viscosities to the eq. 12 exponent: e^(0.4 * 50e-9
+ * * p3) = 1.083 at p3 = 40 bar, and 1 at p3 = 0, where Barus does nothing.
+ * (A leakage at the 0 bar viscosity would not move at all at 40 bar.)
+ * TOL_IDEAL: the path flow at given port pressures involves no root. */
+static void test_leakage_sees_the_viscosity_of_the_point(void **state)
+{
+    (void)state;
+    cb_design d0 = ref_design, d50 = ref_design;
+    d0.barus_alpha = 0.0;
+    d50.barus_alpha = 50e-9;
+    cb_model *m0, *m50;
+    cb_error err;
+    assert_int_equal(cb_model_create(&d0, 1.0 * CB_DEG, &m0, &err), CB_OK);
+    assert_int_equal(cb_model_create(&d50, 1.0 * CB_DEG, &m50, &err), CB_OK);
+    const double p3s[] = {0.0, 40.0};
+    for (size_t i = 0; i < 2; i++) {
+        const cb_conditions c = booster(200, 20, p3s[i]);
+        const cb_point a = solve_with(m0, &c, NULL), b = solve_with(m50, &c, NULL);
+        /* at p3 = 0 the filling chambers cavitate: solved all the same */
+        assert_status(&a, p3s[i] == 0.0 ? CB_POINT_CAVITATING : CB_POINT_OK);
+        assert_status(&b, p3s[i] == 0.0 ? CB_POINT_CAVITATING : CB_POINT_OK);
+        const double ratio = pow(b.viscosity / a.viscosity, ref_design.leak_exponent);
+        assert_rel(b.q_leak_13 / a.q_leak_13, ratio, TOL_IDEAL);
+        if (p3s[i] == 0.0)
+            assert_rel(ratio, 1.0, 1e-12);
+        else
+            assert_rel(ratio, exp(0.4 * 50e-9 * 40e5), 1e-3);
+    }
+    cb_model_free(m0);
+    cb_model_free(m50);
+}
+
 /* Hotter oil is thinner (Walther, ASTM D341): the viscosity reported at
  * the point falls strictly from 30 to 50 to 80 degC (VG 46: ~78, ~31, ~12
  * cSt). With the paper's positive eq. 12 exponent, thinner oil also leaks
@@ -1331,6 +1368,7 @@ int main(void)
         cmocka_unit_test(test_power_balance_closes_over_the_booster_map),
         cmocka_unit_test(test_power_balance_closes_over_the_reducer_map),
         cmocka_unit_test(test_booster_and_reducer_at_mirrored_points),
+        cmocka_unit_test(test_leakage_sees_the_viscosity_of_the_point),
         cmocka_unit_test(test_more_friction_lowers_pressure_ratio_and_efficiency),
         cmocka_unit_test(test_higher_p3_raises_min_chamber_pressure_by_dp3),
         cmocka_unit_test(test_more_leakage_lowers_delivered_flow),
