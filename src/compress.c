@@ -14,6 +14,40 @@ double cb_compress_energy(double v0, double dp, double beta)
     return 0.5 * v0 * dp * dp / beta;
 }
 
+/* 8-point Gauss-Legendre nodes and weights on [-1, 1] (Abramowitz and
+ * Stegun, table 25.4). The integrand 1/rho is analytic far outside the
+ * interval for any pressure the fluid model holds (its nearest singularity,
+ * K0 + m p = 0, lies at -K0/m, ~ -1900 bar), so 8 points are at round-off. */
+static const double gl_x[4] = {0.1834346424956498, 0.5255324099163290,
+                               0.7966664774136267, 0.9602898564975363};
+static const double gl_w[4] = {0.3626837833783620, 0.3137066458778873,
+                               0.2223810344533745, 0.1012285362903763};
+
+double cb_compress_flow_work(const cb_fluid *f, double t_k, double p_a,
+                             double p_b)
+{
+    const double mid = 0.5 * (p_a + p_b), half = 0.5 * (p_b - p_a);
+    if (half == 0.0)
+        return 0.0;
+    double s = 0.0;
+    for (int i = 0; i < 4; i++)
+        s += gl_w[i] * (1.0 / cb_fluid_density(f, t_k, mid - half * gl_x[i]) +
+                        1.0 / cb_fluid_density(f, t_k, mid + half * gl_x[i]));
+    return half * s;
+}
+
+double cb_compress_switch_loss(const cb_fluid *f, double t_k, double v,
+                               double p_from, double p_to)
+{
+    /* from the first law at constant volume: the chamber's oil (mass
+     * rho_from v) and the oil exchanged with the port end at p_to; the
+     * loss is the work the port does minus the elastic energy stored
+     * (compression), or the stored energy above p_to (expansion) */
+    const double w = cb_compress_flow_work(f, t_k, p_from, p_to);
+    const double loss = v * ((p_to - p_from) - cb_fluid_density(f, t_k, p_from) * w);
+    return loss > 0.0 ? loss : 0.0; /* round-off at dp -> 0 */
+}
+
 double cb_compress_flow(double v0, double dp, double beta, int n_switches,
                         double rev_per_s)
 {

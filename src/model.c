@@ -312,7 +312,7 @@ static cb_status setup_switches(cb_model *m)
                 /* the dead volume plus what the piston has swept there (V_0
                  * at the inner dead centre, V_D = V_0 + A h at the outer
                  * one): both chambers grow on the outward stroke */
-                const double lift = t->kin[k].rho - d->base_radius;
+                const double lift = t->kin[dir == 0 ? k : prev].rho - d->base_radius;
                 const double frac = fmin(1.0, fmax(0.0, lift / d->stroke));
                 w->volume = v0[c] + frac * swept[c];
                 w->weight = calloc((size_t)n, sizeof *w->weight);

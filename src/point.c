@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "camboost/compress.h"
 #include "camboost/units.h"
 #include "point_impl.h"
 
@@ -105,7 +106,7 @@ static void fill_outputs(point_eval *e, cb_point *p)
     double qin[4];
     qin[1] = m->k_port[0] * w + e->comp[1] * aw + e->l1;
     qin[2] = m->k_port[1] * w + e->comp[2] * aw + e->l2;
-    qin[3] = -(qin[1] + qin[2]);
+    qin[3] = m->k_port[2] * w + e->comp[3] * aw + e->l3;
     p->p1 = e->p[1];
     p->p2 = e->p[2];
     p->p3 = e->p[3];
@@ -130,17 +131,38 @@ static void fill_outputs(point_eval *e, cb_point *p)
     l->throttle_p1 = e->throttle[1];
     l->throttle_p2 = e->throttle[2];
     l->throttle_p3 = e->throttle[3];
-    /* each path's dp * q; their sum is cb_leak_power */
-    l->leak_13 = (e->p[1] - e->p[3]) * e->q13;
-    l->leak_23 = (e->p[2] - e->p[3]) * e->q23;
-    l->leak_21 = (e->p[2] - e->p[1]) * e->q21;
+    /* the isothermal flow work from p3 to each port, J/kg: (p_k - p3)/rho
+     * for incompressible oil */
+    const int comp = (e->losses & CB_LOSS_COMPRESSIBILITY) != 0;
+    const double tk = e->c->temp;
+    double fw[4] = {0.0, 0.0, 0.0, 0.0};
+    for (int k = 1; k <= 2; k++)
+        fw[k] = comp ? cb_compress_flow_work(&m->fluid, tk, e->p[3], e->p[k])
+                     : (e->p[k] - e->p[3]) / e->rho;
+    const double *rp = e->rho_p;
+    /* each path's mass flow times its drop in flow work (dp q for
+     * incompressible oil); q13 at P1, q23 and q21 at P2 */
+    l->leak_13 = rp[1] * e->q13 * fw[1];
+    l->leak_23 = rp[2] * e->q23 * fw[2];
+    l->leak_21 = rp[2] * e->q21 * (fw[2] - fw[1]);
     l->friction_rb = e->fric_rb;
     l->friction_pb = e->fric_pb;
     l->bearing = e->bearing_moment * aw;
-    l->compress_head = (e->p[1] - e->p[3]) * e->comp[1] * aw;
-    l->compress_foot = (e->p[2] - e->p[3]) * e->comp[2] * aw;
-    const double net = p->power_in - p->power_out;
-    p->balance_error = p->power_in > 0.0 ? (net - cb_losses_total(l)) / p->power_in : 0.0;
+    /* the energy each commutation throws away (eq. 13's switches), N_P per
+     * lobe period of each */
+    l->compress_head = l->compress_foot = 0.0;
+    if (comp)
+        for (int s = 0; s < 4; s++) {
+            const cb_switch *sw = &m->sw[e->dir][s];
+            if (!sw->weight)
+                continue;
+            const double j = cb_compress_switch_loss(&m->fluid, tk, sw->volume, e->p[sw->from], e->p[sw->to]);
+            *(sw->chamber == CB_HEAD ? &l->compress_head : &l->compress_foot) += m->np * j / m->t->period * aw;
+        }
+    /* net hydraulic power in: mass flow times flow work (datum p3: with
+     * mass conserved the datum drops out) */
+    p->power_net = rp[1] * qin[1] * fw[1] + rp[2] * qin[2] * fw[2];
+    p->balance_error = p->power_in > 0.0 ? (p->power_net - cb_losses_total(l)) / p->power_in : 0.0;
     p->q_leak_13 = e->q13;
     p->q_leak_23 = e->q23;
     p->q_leak_21 = e->q21;

@@ -68,8 +68,13 @@ static void leaks(point_eval *e)
     e->q13 = l.q13;
     e->q23 = l.q23;
     e->q21 = l.q21;
-    e->l1 = e->q13 - e->q21;
+    /* each path's flow is a volume at its first-named port (P1 for 1->3,
+     * P2 for 2->3 and 2->1); where it arrives it has that mass at the
+     * arrival port's density (ratios 1 with incompressible oil) */
+    const double *r = e->rho_p;
+    e->l1 = e->q13 - e->q21 * r[2] / r[1];
     e->l2 = e->q23 + e->q21;
+    e->l3 = -(e->q13 * r[1] + e->q23 * r[2]) / r[3];
 }
 
 /* eq. 13: per switch into port k the dead volume changes by V dp/beta;
@@ -82,23 +87,22 @@ static void compression(point_eval *e)
         return;
     for (int s = 0; s < 4; s++) {
         const cb_switch *w = &m->sw[e->dir][s];
-        if (w->to == 3 || !w->weight)
+        if (!w->weight)
             continue;
-        const double dv = cb_compress_volume(w->volume, e->p[w->to] - e->p[w->from], e->beta[w->to]);
-        e->comp[w->to] += m->np * dv / m->t->period;
+        e->comp[w->to] += m->np * point_switch_volume(e, w) / m->t->period;
     }
 }
 
 double point_switch_volume(const point_eval *e, const cb_switch *w)
 {
+    /* into a high port: the oil that brings the chamber up to it, as a
+     * volume at that port (eq. 13 with the secant modulus) */
     if (w->to != 3)
         return cb_compress_volume(w->volume, e->p[w->to] - e->p[w->from], e->beta[w->to]);
-    for (int s = 0; s < 4; s++) {
-        const cb_switch *o = &e->m->sw[e->dir][s];
-        if (o->chamber == w->chamber && o->to != 3)
-            return -cb_compress_volume(o->volume, e->p[o->to] - e->p[o->from], e->beta[o->to]);
-    }
-    return 0.0;
+    /* into P3: the chamber's oil expands from p_from and what it no longer
+     * holds leaves, a volume at p3: V (rho_from / rho_3 - 1) out of the
+     * machine. Mass is conserved switch by switch. */
+    return -w->volume * (e->rho_p[w->from] / e->rho_p[3] - 1.0);
 }
 
 /* Drop from the port to the chamber for chamber inflow q. */
@@ -191,10 +195,14 @@ static int sweep(point_eval *e)
                 const int hp = m->port[CB_HEAD][k], fp = m->port[CB_FOOT][k];
                 const double qh = point_ring(e, m->d.head_ring_alpha, e->p[hp] - e->p[3]);
                 const double qf = point_ring(e, m->d.foot_ring_alpha, e->p[fp] - e->p[hp]);
+                /* a volume at its path's first-named port (see leaks()),
+                 * the same mass where it arrives */
+                const double *rp = e->rho_p;
+                const int ref = fp == 3 ? hp : hp == 3 ? fp : 2;
                 e->q_in[hp][j] += qh;
-                e->q_in[3][j] -= qh;
-                e->q_in[fp][j] += qf;
-                e->q_in[hp][j] -= qf;
+                e->q_in[3][j] -= qh * rp[hp] / rp[3];
+                e->q_in[fp][j] += qf * rp[ref] / rp[fp];
+                e->q_in[hp][j] -= qf * rp[ref] / rp[hp];
             }
             if (e->rec) {
                 cb_point_angles *r = e->rec;
@@ -281,6 +289,11 @@ static void fluid_at(point_eval *e)
     for (int k = 1; k <= 2; k++)
         e->beta[k] = cb_fluid_secant_bulk_modulus(&m->fluid, tk, e->p[3], e->p[k]);
     e->beta[3] = 0.5 * (e->beta[1] + e->beta[2]);
+    /* densities at the port pressures for the mass balance; with the
+     * compressibility off the oil is incompressible (all at p3's) */
+    const int comp = (e->losses & CB_LOSS_COMPRESSIBILITY) != 0;
+    for (int k = 1; k <= 3; k++)
+        e->rho_p[k] = comp ? cb_fluid_density(&m->fluid, tk, e->p[k]) : e->rho;
 }
 
 double point_residual(point_eval *e, double x, point_residual_flags *o)

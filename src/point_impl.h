@@ -24,12 +24,23 @@
  * speed for a trial pressure, and the zero-mean-torque condition is a 1-D
  * root in that pressure.
  *
- * Energy accounting (exact in the model, checked by the tests): with all
- * port flows into the machine Q_k and volume conservation (Q1+Q2+Q3 = 0),
- *   sum_k p_k Q_k = throttling + friction + bearing + leakage + compression
+ * Mass accounting: each flow is a volume at its port's conditions, and
+ * every exchange conserves mass (kinematic flows, the commutations of
+ * eq. 13 with the expansions into P3, the leaks), so rho1 Q1 + rho2 Q2 +
+ * rho3 Q3 = 0 into the machine (volume is not conserved: the oil is
+ * compressible).
+ *
+ * Energy accounting (exact in the model, checked by the tests): with the
+ * mass flows into the machine m_k and the isothermal flow work
+ * w_k = integral_p3^p_k dp / rho (cb_compress_flow_work),
+ *   sum_k m_k w_k = throttling + friction + bearing + leakage + compression
  * because the mean piston work is sum_k (p_k - p3) K_k omega - throttling
- * (the case term cancels exactly), and zero mean torque turns it into
- * friction + bearing. */
+ * (the case term cancels exactly), zero mean torque turns it into
+ * friction + bearing, leakage is m w along each path, and a chamber's two
+ * commutations throw away exactly the rest (cb_compress_switch_loss: the
+ * work the ports do on the chamber's oil minus what it carries on). With
+ * incompressible oil m_k w_k = p_k Q_k - p3 Q_k and the sum is the p Q
+ * balance. */
 #ifndef CAMBOOST_POINT_IMPL_H
 #define CAMBOOST_POINT_IMPL_H
 
@@ -150,9 +161,14 @@ typedef struct point_eval {
     double p[4];         /* [1..3] */
     double omega;
     /* results */
-    double l1, l2;       /* leak terms of the flow equations */
+    double rho_p[4];     /* kg/m3 at the port pressures [1..3] (all at
+                            p3's when the compressibility is off) */
+    double l1, l2, l3;   /* leak terms of the flow equations, volumes into
+                            the machine at each port's conditions */
     double q13, q23, q21;
-    double comp[4];      /* compression coefficient c_k, m3/rad, per port */
+    double comp[4];      /* commutation coefficient c_k, m3/rad, per port:
+                            into the machine at its conditions (P3's < 0:
+                            the expansions) */
     double torque, throttle[4], fric_rb, fric_pb;
     double bearing_moment, fr_mean, fa;
     double min_fill, max_drop3;
@@ -171,9 +187,11 @@ void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c);
  * viscosity at p3 (= cb_leak_ring(alpha, dp, nu, x)). */
 double point_ring(const point_eval *e, double alpha, double dp);
 
-/* Volume exchanged at a switch (into the machine from port `to`). The P3
- * side of each stage returns the volume its compression took (volume
- * accounting at port conditions, Q1 + Q2 + Q3 = 0). */
+/* Volume exchanged at a switch, into the machine from port `to`, at that
+ * port's conditions: a compression takes V dp / beta from the high port;
+ * an expansion gives P3 the volume the expanding oil no longer fits in,
+ * V (rho_from / rho_3 - 1), so that mass (not volume) is conserved:
+ * rho1 Q1 + rho2 Q2 + rho3 Q3 = 0 into the machine. */
 double point_switch_volume(const point_eval *e, const cb_switch *w);
 
 /* Flags of one evaluation. */

@@ -32,10 +32,11 @@ void point_port_flows(point_eval *e, double *q[4])
         const double q13 = point_ring(e, d->dist_alpha_13, e->p[1] - e->p[3]);
         const double q23 = point_ring(e, d->dist_alpha_23, e->p[2] - e->p[3]);
         const double q21 = point_ring(e, d->dist_alpha_21, e->p[2] - e->p[1]);
+        const double *r = e->rho_p; /* mass conserved, as in leaks() */
         for (int j = 0; j < n; j++) {
-            q[1][j] += q13 - q21;
+            q[1][j] += q13 - q21 * r[2] / r[1];
             q[2][j] += q23 + q21;
-            q[3][j] -= q13 + q23;
+            q[3][j] -= (q13 * r[1] + q23 * r[2]) / r[3];
         }
     }
     if (e->losses & CB_LOSS_COMPRESSIBILITY) {

@@ -180,7 +180,7 @@ static const struct {
     F(p1), F(p2), F(p3), F(q1), F(q2), F(q3), F(omega), F(speed_rpm),
     F(pressure_ratio), F(flow_ratio), F(efficiency), F(efficiency_ideal), F(efficiency_total),
     F(q2_ripple_pct), F(q1_ripple_pct), F(min_p3), F(min_chamber_pressure),
-    F(power_in), F(power_out), F(balance_error), F(q_leak_13), F(q_leak_23),
+    F(power_in), F(power_out), F(power_net), F(balance_error), F(q_leak_13), F(q_leak_23),
     F(q_leak_21), F(q_comp_head), F(q_comp_foot), F(torque_pistons),
     F(torque_bearing), F(bearing_radial_load), F(bearing_axial_load),
     F(viscosity), F(density),

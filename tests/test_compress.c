@@ -235,6 +235,97 @@ static void test_energy_is_v0_dp2_over_2beta(void **state)
     }
 }
 
+/* The energy a sudden switch throws away (cb_compress_switch_loss), against
+ * the oil's law integrated independently (RK4 in p, 2000 steps, as above):
+ *  - compression of a closed volume V0 at p_low to p_high by oil pushed in
+ *    from a port at p_high: the port's work p_high (V0 - V(p_high)) less the
+ *    elastic energy the chamber's oil stores, integral p (-dV);
+ *  - expansion: a closed volume V_h of oil at p_high relieved to p_low
+ *    throws away the energy it stored when it was compressed from p_low,
+ *    integral (p - p_low)(-dV) along the same oil's law from its volume at
+ *    p_low, V_h rho_h / rho_l.
+ * The reference oil (K = K0 + 8 p), 20 -> 25..600 bar, 1e-9 relative (RK4
+ * and Simpson errors ~1e-13, the library's 8-point Gauss-Legendre ~1e-16).
+ * With a constant modulus (m = 0) the closed forms V0 (dp - K (1 - e^-x))
+ * and V_h (K (e^x - 1) - dp), x = dp/K, hold to round-off, and both are
+ * V dp^2 / (2K) to first order: within (x/3)(1 + x) of it. A zero step
+ * throws nothing away. */
+static double stored_energy(double v_start, double pl, double ph, double p_ref,
+                            double k0, double m, double *v_end)
+{
+    const int n = 2000;
+    const double h = (ph - pl) / n;
+    double v = v_start, e = 0.0;
+    for (int j = 0; j < n; j++) {
+        const double p = pl + j * h;
+        const double k1 = dvdp(v, p, k0, m), k2 = dvdp(v + 0.5 * h * k1, p + 0.5 * h, k0, m);
+        const double k3 = dvdp(v + 0.5 * h * k2, p + 0.5 * h, k0, m);
+        const double k4 = dvdp(v + h * k3, p + h, k0, m);
+        e += -h * ((p - p_ref) * k1 + 2.0 * (p + 0.5 * h - p_ref) * (k2 + k3) + (p + h - p_ref) * k4) / 6.0;
+        v += h * (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0;
+    }
+    *v_end = v;
+    return e;
+}
+
+static void test_switch_loss_is_the_stored_energy_thrown_away(void **state)
+{
+    (void)state;
+    cb_fluid_params fp;
+    cb_fluid_params_default(&fp);
+    cb_fluid f;
+    assert_int_equal(cb_fluid_init(&f, &fp, NULL), CB_OK);
+    const double t = 50.0 + CB_ZERO_CELSIUS_K, k0 = fp.bulk_modulus0_pa;
+    const double m = fp.bulk_modulus_slope, pl = 20 * CB_BAR;
+    const double dps[] = {5 * CB_BAR, 100 * CB_BAR, 450 * CB_BAR, 580 * CB_BAR};
+    for (size_t i = 0; i < 4; i++) {
+        const double ph = pl + dps[i], v0 = 1.39 * CB_CC, vh = 0.5 * CB_CC;
+        double v;
+        const double stored = stored_energy(v0, pl, ph, 0.0, k0, m, &v);
+        assert_rel(cb_compress_switch_loss(&f, t, v0, pl, ph), ph * (v0 - v) - stored, 1e-9);
+        const double vl = vh * cb_fluid_density(&f, t, ph) / cb_fluid_density(&f, t, pl);
+        const double e = stored_energy(vl, pl, ph, pl, k0, m, &v);
+        assert_rel(v, vh, 1e-12);
+        assert_rel(cb_compress_switch_loss(&f, t, vh, ph, pl), e, 1e-9);
+    }
+    assert_true(cb_compress_switch_loss(&f, t, 1.0 * CB_CC, pl, pl) == 0.0);
+
+    /* constant modulus: the closed forms and the V dp^2 / (2K) limit */
+    fp.bulk_modulus_slope = 0.0;
+    assert_int_equal(cb_fluid_init(&f, &fp, NULL), CB_OK);
+    for (size_t i = 0; i < 4; i++) {
+        const double dp = dps[i], x = dp / k0, v = 1.0 * CB_CC, half = v * dp * dp / (2.0 * k0);
+        const double comp = cb_compress_switch_loss(&f, t, v, pl, pl + dp);
+        const double expa = cb_compress_switch_loss(&f, t, v, pl + dp, pl);
+        assert_rel(comp, v * (dp + k0 * expm1(-x)), 1e-9);
+        assert_rel(expa, v * (k0 * expm1(x) - dp), 1e-9);
+        if (!(fabs(comp / half - 1.0) <= x / 3.0 * (1.0 + x) && fabs(expa / half - 1.0) <= x / 3.0 * (1.0 + x)))
+            fail_msg("dp %g bar: %g and %g J against V dp^2/(2K) = %g J", dp / CB_BAR, comp, expa, half);
+    }
+}
+
+/* The flow work integral dp / rho of the reference oil between two
+ * pressures (cb_compress_flow_work), against the closed form of its law
+ * rho = rho_0 (1 + m p / K0)^(1/m): K0 / (rho_0 (m - 1)) [(1 + m p / K0)^
+ * ((m-1)/m)] between the limits; signed like p_b - p_a; 1e-12 relative. */
+static void test_flow_work_is_the_integral_of_the_specific_volume(void **state)
+{
+    (void)state;
+    cb_fluid_params fp;
+    cb_fluid_params_default(&fp);
+    cb_fluid f;
+    assert_int_equal(cb_fluid_init(&f, &fp, NULL), CB_OK);
+    const double t = 50.0 + CB_ZERO_CELSIUS_K, k0 = fp.bulk_modulus0_pa;
+    const double m = fp.bulk_modulus_slope, rho0 = cb_fluid_density(&f, t, 0.0);
+    const double pairs[][2] = {{20e5, 472e5}, {0.0, 200e5}, {300e5, 1000e5}, {200e5, 20e5}};
+    for (size_t i = 0; i < 4; i++) {
+        const double pa = pairs[i][0], pb = pairs[i][1];
+        const double want = k0 / (rho0 * (m - 1.0)) *
+                            (pow(1.0 + m * pb / k0, (m - 1.0) / m) - pow(1.0 + m * pa / k0, (m - 1.0) / m));
+        assert_rel(cb_compress_flow_work(&f, t, pa, pb), want, 1e-12);
+    }
+}
+
 /* ---- ideal p-V loops (paper fig. 11) ------------------------------------- */
 
 /* The loops are closed polygons: the fifth vertex repeats the first exactly;
@@ -357,6 +448,8 @@ int main(void)
         cmocka_unit_test(test_flow_is_volume_times_switches_times_speed),
         cmocka_unit_test(test_energy_is_v0_dp2_over_2beta),
         cmocka_unit_test(test_pv_loops_are_closed_with_documented_vertices),
+        cmocka_unit_test(test_switch_loss_is_the_stored_energy_thrown_away),
+        cmocka_unit_test(test_flow_work_is_the_integral_of_the_specific_volume),
         cmocka_unit_test(test_pump_loop_counter_clockwise_motor_clockwise),
         cmocka_unit_test(test_loop_area_is_rectangle_minus_compression_losses),
         cmocka_unit_test(test_stiff_oil_loop_is_the_rectangle),

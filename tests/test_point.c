@@ -79,6 +79,29 @@ static double cavitation_pressure(const cb_design *d)
     return d->vapour_pressure - CB_FLUID_P_ATM_PA;
 }
 
+/* The reference oil's density at the point's temperature and a pressure. */
+static double oil_density(const cb_point *p, double pa)
+{
+    cb_fluid f;
+    cb_error err;
+    assert_int_equal(cb_fluid_from_design(&f, &ref_design, &err), CB_OK);
+    return cb_fluid_density(&f, p->temp, pa);
+}
+
+/* Isothermal flow work from p_a to p_b, integral dp / rho, J/kg, by the
+ * composite Simpson rule on 2000 intervals of the reference oil's density
+ * (independent of the library's quadrature; error ~1e-16 relative for this
+ * smooth integrand). */
+static double flow_work(const cb_point *p, double pa, double pb)
+{
+    const int n = 2000;
+    const double h = (pb - pa) / n;
+    double s = 1.0 / oil_density(p, pa) + 1.0 / oil_density(p, pb);
+    for (int i = 1; i < n; i++)
+        s += (i % 2 ? 4.0 : 2.0) / oil_density(p, pa + i * h);
+    return s * h / 3.0;
+}
+
 /* Booster point: p1 [bar], Q1 [L/min] known. */
 static cb_conditions booster(double p1_bar, double q1_lpm, double p3_bar)
 {
@@ -331,8 +354,12 @@ static void test_booster_and_reducer_at_mirrored_points(void **state)
 
 /* Check one solved point's power bookkeeping: power_in/out are the sums of
  * p Q over the ports where oil enters/leaves (booster: P1 in, P2 and P3 out;
- * reducer: P2 and P3 in, P1 out) to round-off; balance_error is
- * (in - out - losses)/in as documented; it closes to `tol`. */
+ * reducer: P2 and P3 in, P1 out) to round-off; the net hydraulic power is
+ * each port's mass flow rho_k Q_k times the flow work from p3 (computed
+ * here from the oil's density, not taken from the library), and it equals
+ * the sum of the losses to `tol` (the first law at periodic steady state:
+ * with compressible oil, p Q alone does not balance, since the oil carries
+ * elastic energy in and out); balance_error is (net - losses)/in. */
 static void check_balance(const cb_point *p, int reverse, double tol)
 {
     char buf[400];
@@ -347,9 +374,15 @@ static void check_balance(const cb_point *p, int reverse, double tol)
         assert_rel_msg(p->power_out, p->p1 * p->q1, 1e-12, buf);
     }
     const double losses = cb_losses_total(&p->losses);
-    const double residual = (p->power_in - p->power_out - losses) / p->power_in;
-    if (!(fabs(residual - p->balance_error) <= 1e-12))
-        fail_msg("balance_error %g but (in - out - losses)/in = %g at %s",
+    /* flows into the machine */
+    const double s = reverse ? -1.0 : 1.0;
+    const double q1in = s * p->q1, q2in = -s * p->q2;
+    const double net = oil_density(p, p->p1) * q1in * flow_work(p, p->p3, p->p1) +
+                       oil_density(p, p->p2) * q2in * flow_work(p, p->p3, p->p2);
+    assert_rel_msg(p->power_net, net, 1e-9, buf);
+    const double residual = (net - losses) / p->power_in;
+    if (!(fabs(residual - p->balance_error) <= 1e-9))
+        fail_msg("balance_error %g but (net - losses)/in = %g at %s",
                  p->balance_error, residual, buf);
     if (!(fabs(residual) <= tol))
         fail_msg("power balance off by %.3g %% of power_in (in %.1f W, out %.1f W, "
@@ -614,7 +647,9 @@ static void test_feed_flow_continuity_sets_the_speed(void **state)
         const cb_point p = solve(&c);
         assert_status(&p, CB_POINT_OK);
         const double n = p.speed_rpm / 60.0;
-        assert_rel_msg(s.motor_displacement * n + p.q_comp_head + p.q_leak_13 - p.q_leak_21,
+        /* the P2 -> P1 leak, a volume at P2, arrives with the same mass */
+        const double r21 = oil_density(&p, p.p2) / oil_density(&p, p.p1);
+        assert_rel_msg(s.motor_displacement * n + p.q_comp_head + p.q_leak_13 - p.q_leak_21 * r21,
                        p.q1, TOL_IDEAL, "P1 continuity");
         assert_rel_msg(s.pump_displacement * n - p.q_comp_foot - p.q_leak_23 - p.q_leak_21,
                        p.q2, TOL_IDEAL * p.q1 / p.q2, "P2 continuity");
@@ -954,6 +989,59 @@ static void test_angle_record_agrees_with_the_means(void **state)
  * reference's ramp joints fall on grid nodes, so only round-off remains
  * (~1e-15 seen); a flow counted at the wrong sign, a leak counted once, or
  * a chamber left out is off by O(1e-2..1). */
+/* Mass is conserved over the ports with the compressibility on: the oil a
+ * chamber's compression draws from P1 or P2 (a volume at the high port) is
+ * returned to P3 by its expansion as a larger volume at p3 (V_D rho_k /
+ * rho_3 - V_D), the kinematic displacement passes at each port's density,
+ * and each leak keeps its mass from one port to another. Over a revolution
+ * of the angle record, sum_k rho_k Q_k,in = 0 to 1e-9 of rho Q1 (the
+ * densities from the fluid model at the port pressures, the flows the
+ * record's), and so for the point's mean flows; the volumes do not
+ * balance (the oil leaves P2 compressed and P3 expanded: Q1 - Q2 - Q3 is
+ * -0.07 L/min at the reference point, above 0.03 L/min at each point
+ * here). Reference design with 3 x the ring and land leakage and 2 x the
+ * dead volumes, so that neither flow is small; booster at two points and
+ * the reducer. */
+static void test_mass_is_conserved_over_the_ports_with_compressibility(void **state)
+{
+    (void)state;
+    cb_design d = ref_design;
+    d.head_ring_alpha *= 3.0;
+    d.foot_ring_alpha *= 3.0;
+    d.dist_alpha_13 *= 3.0;
+    d.dist_alpha_23 *= 3.0;
+    d.dist_alpha_21 *= 3.0;
+    d.head_dead_volume *= 2.0;
+    d.foot_dead_volume *= 2.0;
+    cb_model *m;
+    cb_error err;
+    assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+    cb_point_angles a;
+    assert_int_equal(cb_point_angles_create(m, &a, &err), CB_OK);
+    const cb_conditions conds[] = {booster(200, 20, 20), booster(350, 45, 20), reducer(600, 6, 20)};
+    for (size_t ci = 0; ci < 3; ci++) {
+        const cb_point p = solve_with(m, &conds[ci], &a);
+        assert_status(&p, CB_POINT_OK);
+        const double s1 = conds[ci].reverse ? -1.0 : 1.0;
+        const double r1 = oil_density(&p, p.p1), r2 = oil_density(&p, p.p2), r3 = oil_density(&p, p.p3);
+        double mass = 0.0;
+        for (int j = 0; j < a.steps; j++)
+            mass += r1 * s1 * a.q_port1[j] - r2 * s1 * a.q_port2[j] - r3 * a.q_port3[j];
+        mass /= a.steps;
+        const double scale = r1 * p.q1;
+        if (!(fabs(mass) <= 1e-9 * scale))
+            fail_msg("record: net mass into the machine %g of rho Q1", mass / scale);
+        const double mean = r1 * s1 * p.q1 - r2 * s1 * p.q2 - r3 * p.q3;
+        if (!(fabs(mean) <= 1e-9 * scale))
+            fail_msg("point: net mass into the machine %g of rho Q1", mean / scale);
+        const double volume = s1 * p.q1 - s1 * p.q2 - p.q3;
+        if (!(fabs(volume) > 0.03 * CB_LPM))
+            fail_msg("volume imbalance %g L/min: the compressibility is not exercised", volume / CB_LPM);
+    }
+    cb_point_angles_free(&a);
+    cb_model_free(m);
+}
+
 static void test_volume_is_conserved_at_every_angle(void **state)
 {
     (void)state;
@@ -1132,8 +1220,14 @@ static void test_inoperable_corner_has_no_spurious_not_converged(void **state)
 }
 
 /* Whatever the status, the known port quantities come back as given
- * (TOL_IDEAL), and volumes are conserved: forward Q1 = Q2 + Q3, reverse
- * Q2 = Q1 - Q3 (P3 supplying). What it guards at inoperable points: the
+ * (TOL_IDEAL), and mass is conserved: forward rho1 Q1 = rho2 Q2 + rho3 Q3,
+ * reverse rho2 Q2 = rho1 Q1 - rho3 Q3 (P3 supplying), each density at its
+ * port's pressure (at an unsolved point, nothing runs: volumes balance).
+ * At a solved point this is the commutation accounting: the compressions
+ * draw from P1 and P2, the expansions give P3 what the expanded oil no
+ * longer fits in, and the kinematic displacement must match the switch
+ * volumes (a Q3 from a volume balance is 0.07 L/min too small at the
+ * reference point). What it guards at inoperable points: the
  * reported flows must not be rebuilt from a trial state (a negative trial
  * speed where leakage takes the whole feed would report a feed other than
  * the given one), and zeroing the delivery must zero its share of Q3.
@@ -1165,7 +1259,13 @@ static void test_known_quantities_echoed_and_volume_conserved_at_every_status(vo
         const int q1_known = c->form == CB_FORM_P1_Q1 || c->form == CB_FORM_Q1_P2;
         const double pk = p1_known ? p.p1 : p.p2, pw = p1_known ? c->p1 : c->p2;
         const double qk = q1_known ? p.q1 : p.q2, qw = q1_known ? c->q1 : c->q2;
-        const double q3 = c->reverse ? p.q2 - p.q1 : p.q1 - p.q2;
+        /* a solved point conserves mass (the oil is compressible); an
+         * unsolved one reports the given flows with volumes balanced */
+        const int solved = p.status == CB_POINT_OK || p.status == CB_POINT_COUNTERPRODUCTIVE ||
+                           p.status == CB_POINT_CAVITATING;
+        const double r1 = solved ? oil_density(&p, p.p1) / oil_density(&p, p.p3) : 1.0;
+        const double r2 = solved ? oil_density(&p, p.p2) / oil_density(&p, p.p3) : 1.0;
+        const double q3 = c->reverse ? r2 * p.q2 - r1 * p.q1 : r1 * p.q1 - r2 * p.q2;
         const double scale = fmax(p.q1, p.q2);
         char what[120] = "";
         if (!(fabs(pk - pw) <= TOL_IDEAL * pw))
@@ -1173,7 +1273,7 @@ static void test_known_quantities_echoed_and_volume_conserved_at_every_status(vo
         else if (!(fabs(qk - qw) <= TOL_IDEAL * qw))
             snprintf(what, sizeof what, "known Q %.6g L/min, given %.6g", qk / CB_LPM, qw / CB_LPM);
         else if (!(fabs(p.q3 - q3) <= TOL_IDEAL * scale))
-            snprintf(what, sizeof what, "Q3 %.6g L/min, volume balance wants %.6g",
+            snprintf(what, sizeof what, "Q3 %.6g L/min, mass balance wants %.6g",
                      p.q3 / CB_LPM, q3 / CB_LPM);
         if (what[0]) {
             char one[400], buf[300];
@@ -1369,6 +1469,7 @@ int main(void)
         cmocka_unit_test(test_power_balance_closes_over_the_reducer_map),
         cmocka_unit_test(test_booster_and_reducer_at_mirrored_points),
         cmocka_unit_test(test_leakage_sees_the_viscosity_of_the_point),
+        cmocka_unit_test(test_mass_is_conserved_over_the_ports_with_compressibility),
         cmocka_unit_test(test_more_friction_lowers_pressure_ratio_and_efficiency),
         cmocka_unit_test(test_higher_p3_raises_min_chamber_pressure_by_dp3),
         cmocka_unit_test(test_more_leakage_lowers_delivered_flow),

@@ -15,6 +15,8 @@
 
 #include <stddef.h>
 
+#include "camboost/fluid.h"
+
 CB_BEGIN_DECLS
 
 /* eq. 13: volume taken to bring V0 from one pressure to another across a
@@ -22,8 +24,30 @@ CB_BEGIN_DECLS
 double cb_compress_volume(double v0, double dp, double beta);
 
 /* Energy dissipated when V0 is switched suddenly through dp (throttled
- * compression or expansion): V0 dp^2 / (2 beta), J. */
+ * compression or expansion): V0 dp^2 / (2 beta), J. The constant-modulus
+ * limit of cb_compress_switch_loss. */
 double cb_compress_energy(double v0, double dp, double beta);
+
+/* Isothermal flow work per unit mass between two pressures at temperature
+ * t_k: the integral of dp / rho(t_k, p) from p_a to p_b, J/kg (signed like
+ * p_b - p_a). A mass flow m' entering at p_k carries m' times this from a
+ * datum p_a: the p Q of incompressible oil, plus the elastic energy of the
+ * compressed oil. Gauss-Legendre quadrature of the fluid's density law
+ * (exact to round-off for the smooth laws of camboost/fluid.h). */
+double cb_compress_flow_work(const cb_fluid *f, double t_k, double p_a,
+                             double p_b);
+
+/* Energy, J (>= 0), thrown away when a chamber holding volume v at p_from is
+ * connected suddenly to a port at p_to and brought to p_to at constant
+ * volume through the throttling valve (the stored elastic energy of the
+ * switch, the cut corner of the p-V loop):
+ *   v [(p_to - p_from) - rho(p_from) (w(p_to) - w(p_from))],
+ * w the flow work of cb_compress_flow_work. Compression (p_to > p_from):
+ * the port pushes in oil at p_to and the chamber stores less than it gets;
+ * expansion: the oil's stored energy above p_to is throttled away. For a
+ * constant modulus K both are v dp^2 / (2 K) to first order in dp/K. */
+double cb_compress_switch_loss(const cb_fluid *f, double t_k, double v,
+                               double p_from, double p_to);
 
 /* Mean flow, m3/s, of n_switches per revolution at speed n (rev/s). */
 double cb_compress_flow(double v0, double dp, double beta, int n_switches,

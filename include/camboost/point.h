@@ -126,8 +126,14 @@ typedef struct cb_point {
     double min_p3;             /* Pa: lowest p3 keeping filling chambers above p_cav */
     double min_chamber_pressure; /* Pa, lowest filling-chamber pressure */
     double power_in, power_out;/* W: sum p Q over ports where flow enters/leaves */
+    double power_net;          /* W: net hydraulic power into the machine,
+                                  sum of mass flow x flow work from p3
+                                  (cb_compress_flow_work): power_in -
+                                  power_out for incompressible oil; with
+                                  compressible oil it also counts the
+                                  elastic energy the oil carries */
     cb_losses losses;
-    double balance_error;      /* (in - out - losses)/in */
+    double balance_error;      /* (power_net - losses)/power_in */
     /* flows behind the losses, m3/s (signed along the path name) */
     double q_leak_13, q_leak_23, q_leak_21, q_comp_head, q_comp_foot;
     /* mean torques on the rotor, N m (motoring positive) */
