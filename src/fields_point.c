@@ -46,11 +46,17 @@ static double viscosity_cst(const void *r) { return ((const cb_point *)r)->visco
      .offset = offsetof(cb_point, member), .scale = CB_LPM, .format = "%.5f",    \
      .when = SOLVED, .group = "volumetric_lpm", .json_key = key}
 
+/* a temperature in K as degC, at solved points */
+#define TEMP(member, nm, desc)                                                   \
+    {.name = nm, .unit = "°C", .description = desc, .type = CB_FIELD_REAL,      \
+     .offset = offsetof(cb_point, member), .shift = -CB_ZERO_CELSIUS_K,         \
+     .format = "%.3f", .when = SOLVED}
+
 static const cb_field point_fields[] = {
     CB_F_REAL(cb_point, p1, "p1_bar", "bar", CB_BAR, "%.4f", ALL, "pressure at port P1 (booster inlet), gauge"),
     CB_F_REAL(cb_point, q1, "q1_lpm", "L/min", CB_LPM, "%.4f", ALL, "flow at P1 (booster: fed in)"),
     CB_F_REAL(cb_point, p3, "p3_bar", "bar", CB_BAR, "%.4f", ALL, "low-pressure port P3 and case, gauge"),
-    {.name = "temp_c", .unit = "°C", .description = "oil temperature", .type = CB_FIELD_REAL,
+    {.name = "temp_c", .unit = "°C", .description = "oil temperature at the inlet (the conditions')", .type = CB_FIELD_REAL,
      .get = temp_c, .format = "%.2f"},
     {.name = "status", .unit = "", .description = "ok, counterproductive, inoperable, cavitating or not_converged",
      .type = CB_FIELD_TEXT, .text = status_text},
@@ -114,6 +120,12 @@ static const cb_field point_fields[] = {
      .type = CB_FIELD_REAL, .get = viscosity_cst, .format = "%.4f"},
     CB_F_REAL(cb_point, density, "oil_density_kgm3", "kg/m3", 1.0, "%.3f", ALL, "oil density at the point"),
     CB_F_INT(cb_point, liftoff_steps, "liftoff_steps", SOLVED, "grid steps where a roller left the cam"),
+    TEMP(t1, "t1_c", "oil temperature at P1: the inlet temperature where oil enters (booster), heated by the losses where it leaves (reducer)"),
+    TEMP(t2, "t2_c", "oil temperature at P2: the booster's delivery, heated by its own passage's losses on top of the case oil's temperature"),
+    TEMP(t3, "t3_c", "oil temperature at P3: the case oil, heated by every other loss, where it leaves (booster); the inlet temperature where P3 supplies"),
+    TEMP(t_oil, "t_oil_c", "mean oil temperature, (inlet + flow-weighted outlet) / 2; with --thermal the oil properties are taken at it"),
+    CB_F_REAL(cb_point, heat_ambient, "heat_ambient_w", "W", 1.0, "%.3f", SOLVED,
+              "heat from the housing to the ambient (0: adiabatic, thermal.heat_transfer_w_per_k = 0)"),
 };
 
 const cb_field_table cb_point_fields = {

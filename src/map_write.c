@@ -70,6 +70,12 @@ static const cb_field map_fields[] = {
     MLOSS(compress_foot, "compress_foot_w", "compressibility of the foot dead volumes"),
     MREAL(power_in, "power_in_w", "W", 1.0, "%.3f", "sum of p Q over the ports where flow enters"),
     MREAL(power_out, "power_out_w", "W", 1.0, "%.3f", "sum of p Q over the ports where flow leaves"),
+    {.name = "t2_c", .unit = "°C", .type = CB_FIELD_REAL, .offset = offsetof(cb_point, t2),
+     .shift = -CB_ZERO_CELSIUS_K, .format = "%.3f",
+     .description = "oil temperature at the outlet P2, heated by the losses (docs/model.md §7.6); the inlet temperature where the machine does not run"},
+    {.name = "t3_c", .unit = "°C", .type = CB_FIELD_REAL, .offset = offsetof(cb_point, t3),
+     .shift = -CB_ZERO_CELSIUS_K, .format = "%.3f",
+     .description = "oil temperature at P3 (the case oil), heated by the losses; the inlet temperature where the machine does not run"},
     {.name = "region", .unit = "", .type = CB_FIELD_TEXT, .text = region_text,
      .description = "operating region (cb_point_region): valid, counter-productive, "
                     "inoperable, cavitating or not converged"},

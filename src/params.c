@@ -303,6 +303,18 @@ static const cb_param_def table[] = {
     CELSIUS("fluid", "temp_max_c", temp_max, 120.0, -60.0, 250.0,
             "highest temperature of the fluid model's validity",
             "[assumption] upper limit: mineral oil ages fast above ~100 degC"),
+    REAL("fluid", "specific_heat_j_per_kg_k", "J/(kg K)", specific_heat, 1.0, 1900.0, 500.0, 5000.0,
+         "specific heat capacity c_p of the oil (outlet temperatures)",
+         "[assumption] mineral hydraulic oils ~1.8-2.1 kJ/(kg K) at 20-100 degC (docs/model.md §7.6)"),
+
+    /* [thermal] oil heating (docs/model.md §7.6) */
+    REAL("thermal", "heat_transfer_w_per_k", "W/K", heat_transfer, 1.0, 0.0, 0.0, 1e4,
+         "heat-transfer coefficient times area from the housing (case oil) to the ambient",
+         "[assumption] 0: adiabatic, every loss heats the oil leaving (the highest outlet temperatures); "
+         "a bare housing of ~0.1 m2 in still air is ~1 W/K (h ~ 10 W/(m2 K))"),
+    CELSIUS("thermal", "ambient_c", ambient_temp, 20.0, -60.0, 100.0,
+            "ambient temperature the housing exchanges heat with",
+            "[assumption] 20 degC; used only with heat_transfer_w_per_k > 0"),
 
     /* [seals] eq. 12 */
     REAL("seals", "head_ring_alpha_lpm_per_bar", "L/min/bar", head_ring_alpha, LPM_PER_BAR, 1.0e-4, 0.0, 1.0,

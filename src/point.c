@@ -202,7 +202,7 @@ static void fill_outputs(point_eval *e, cb_point *p)
  * inoperable machine delivers nothing at p3), volumes balanced, no trial
  * state passed off as a result. */
 static void report_unsolved(cb_point *p, const cb_conditions *c,
-                            const point_eval *e, int unknown_p2)
+                            double p_cav, int unknown_p2)
 {
     const cb_point_status status = p->status;
     char reason[sizeof p->reason];
@@ -234,7 +234,7 @@ static void report_unsolved(cb_point *p, const cb_conditions *c,
     p->q3 = c->reverse ? p->q2 - p->q1 : p->q1 - p->q2;
     if (p->p1 > 0.0)
         p->pressure_ratio = p->p2 / p->p1;
-    p->min_p3 = e->p_cav;
+    p->min_p3 = p_cav;
     p->min_chamber_pressure = c->p3;
     /* ports as given: what enters and what leaves at which pressure */
     const double qin[4] = {0.0, c->reverse ? -p->q1 : p->q1, c->reverse ? p->q2 : -p->q2, -p->q3};
@@ -259,8 +259,94 @@ static void zero_point(cb_point *p, const cb_conditions *c)
     p->q2 = c->q2;
 }
 
+/* Oil heating of a solved point (docs/model.md §7.6): at steady state all
+ * the loss power heats the oil, less what the housing gives the ambient.
+ * The delivered oil takes the losses of its own passage (the delivering
+ * port's throttling, the delivering chambers' commutations and, in a
+ * reducer, the P2 -> P1 land leak that joins it); every other loss (the
+ * feed's throttling and commutations, whose oil the motor chambers exhaust
+ * into the case, friction and the bearing in the case oil, the leaks that
+ * end in the case, P3's throttling) heats the case oil, one mixed volume
+ * with P3, from which the pump chambers draw and the rest leaves at P3.
+ * Mass flows at the port densities; c_p constant. */
+static void heating(const cb_model *m, const point_eval *e, double t_in, cb_point *p)
+{
+    const cb_losses *l = &p->losses;
+    const double total = cb_losses_total(l);
+    const double own = e->dir == 0 ? l->throttle_p2 + l->compress_foot
+                                   : l->throttle_p1 + l->compress_head + l->leak_21;
+    const double md = e->dir == 0 ? e->rho_p[2] * p->q2 : e->rho_p[1] * p->q1;
+    const double m3 = p->q3 > 0.0 ? e->rho_p[3] * p->q3 : 0.0;
+    const double cp = m->d.specific_heat, ua = m->d.heat_transfer, ta = m->d.ambient_temp;
+    const double case_t = (total - own + cp * (md + m3) * t_in + ua * ta) / (cp * (md + m3) + ua);
+    const double out_t = case_t + own / (cp * md);
+    p->t1 = e->dir == 0 ? t_in : out_t;
+    p->t2 = e->dir == 0 ? out_t : t_in;
+    p->t3 = m3 > 0.0 ? case_t : t_in;
+    p->heat_ambient = ua * (case_t - ta);
+    p->t_oil = 0.5 * (t_in + (md * out_t + m3 * case_t) / (md + m3));
+}
+
+static cb_status solve_once(const cb_model *m, const cb_conditions *c, double t_in,
+                            cb_point *p, cb_point_angles *angles, cb_error *err);
+
+static int point_solved(const cb_point *p)
+{
+    return p->status == CB_POINT_OK || p->status == CB_POINT_COUNTERPRODUCTIVE ||
+           p->status == CB_POINT_CAVITATING;
+}
+
 cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
                          cb_point *p, cb_point_angles *angles, cb_error *err)
+{
+    if (!c->thermal)
+        return solve_once(m, c, c->temp, p, angles, err);
+    /* the thermal coupling: the oil properties at the mean oil temperature
+     * the losses give, by fixed-point iteration from the inlet temperature
+     * (each solve starts from the last one's unknown pressure) */
+    cb_conditions ci = *c;
+    ci.thermal = 0;
+    const int unknown_p2 = c->form == CB_FORM_P1_Q1 || c->form == CB_FORM_Q2_P1;
+    double t = c->temp, change = 0.0;
+    for (int it = 1; it <= CB_THERMAL_MAX_ITER; it++) {
+        ci.temp = t;
+        const cb_status st = solve_once(m, &ci, c->temp, p, angles, err);
+        if (st != CB_OK)
+            return st;
+        p->thermal_iterations = it;
+        if (!point_solved(p))
+            return CB_OK; /* inoperable or not converged at this temperature: as it is */
+        change = p->t_oil - t;
+        if (fabs(change) <= CB_THERMAL_TOL_K)
+            return CB_OK;
+        const double t_lo = m->fluid.p.t_min_k, t_hi = m->fluid.p.t_max_k;
+        if (!(p->t_oil >= t_lo && p->t_oil <= t_hi)) {
+            const double t_oil = p->t_oil;
+            p->status = CB_POINT_NOT_CONVERGED;
+            snprintf(p->reason, sizeof p->reason,
+                     "thermal coupling: the losses bring the oil to a mean %.1f degC, outside the fluid "
+                     "model's range [%.1f, %.1f] degC", t_oil - CB_ZERO_CELSIUS_K,
+                     t_lo - CB_ZERO_CELSIUS_K, t_hi - CB_ZERO_CELSIUS_K);
+            report_unsolved(p, c, cb_fluid_cavitation_pressure(&m->fluid), unknown_p2);
+            p->temp = p->t1 = p->t2 = p->t3 = p->t_oil = c->temp;
+            p->thermal_iterations = it;
+            return CB_OK;
+        }
+        ci.guess = unknown_p2 ? p->p2 : p->p1;
+        t = p->t_oil;
+    }
+    p->status = CB_POINT_NOT_CONVERGED;
+    snprintf(p->reason, sizeof p->reason,
+             "thermal coupling did not settle in %d solves (mean oil temperature %.2f degC, last change %.3g K)",
+             CB_THERMAL_MAX_ITER, t - CB_ZERO_CELSIUS_K, change);
+    report_unsolved(p, c, cb_fluid_cavitation_pressure(&m->fluid), unknown_p2);
+    p->temp = p->t1 = p->t2 = p->t3 = p->t_oil = c->temp;
+    p->thermal_iterations = CB_THERMAL_MAX_ITER;
+    return CB_OK;
+}
+
+static cb_status solve_once(const cb_model *m, const cb_conditions *c, double t_in,
+                            cb_point *p, cb_point_angles *angles, cb_error *err)
 {
     cb_status st = cb_conditions_check(m, c, err);
     if (st != CB_OK)
@@ -319,7 +405,7 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
                  !rc.any_speed ? "leakage takes the whole feed flow: the block cannot turn"
                  : starved    ? "the feed flow is below the leakage at the feed pressure this delivery needs"
                               : "losses exceed what the feed can drive even with no pressure rise");
-        report_unsolved(p, c, &e, unknown_p2);
+        report_unsolved(p, c, e.p_cav, unknown_p2);
         goto done;
     }
     if (rr != POINT_ROOT_OK) {
@@ -337,7 +423,7 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
             snprintf(p->reason, sizeof p->reason,
                      "no delivered pressure between %.1f and %.1f bar balances the rotor torque",
                      c->p3 / CB_BAR, x_max / CB_BAR);
-        report_unsolved(p, c, &e, unknown_p2);
+        report_unsolved(p, c, e.p_cav, unknown_p2);
         goto done;
     }
     fill_outputs(&e, p);
@@ -348,7 +434,7 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
         snprintf(p->reason, sizeof p->reason,
                  "leakage and compressibility exceed the pump's delivery at %.0f bar: no boosted flow",
                  (e.dir == 0 ? p->p2 : p->p1) / CB_BAR);
-        report_unsolved(p, c, &e, unknown_p2);
+        report_unsolved(p, c, e.p_cav, unknown_p2);
         goto done;
     }
     point_port_flows(&e, q);
@@ -370,8 +456,11 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
     } else {
         p->status = CB_POINT_OK;
     }
+    heating(m, &e, t_in, p);
 done:
-    p->temp = c->temp;
+    p->temp = t_in;
+    if (!point_solved(p)) /* nothing runs: the oil stays at the inlet temperature */
+        p->t1 = p->t2 = p->t3 = p->t_oil = t_in;
     for (int k = 1; k <= 3; k++)
         free(q[k]);
     return out;

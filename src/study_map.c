@@ -183,7 +183,7 @@ static const struct {
     F(power_in), F(power_out), F(power_net), F(balance_error), F(q_leak_13), F(q_leak_23),
     F(q_leak_21), F(q_comp_head), F(q_comp_foot), F(torque_pistons),
     F(torque_bearing), F(bearing_radial_load), F(bearing_axial_load),
-    F(viscosity), F(density),
+    F(viscosity), F(density), F(t1), F(t2), F(t3), F(t_oil), F(heat_ambient),
 #undef F
 };
 

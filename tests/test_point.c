@@ -441,6 +441,156 @@ static void test_power_balance_closes_over_the_reducer_map(void **state)
         fail_msg("only %d of %d reducer map points are ok", ok, all);
 }
 
+/* ---- oil heating ----------------------------------------------------------- */
+
+/* Heat carried off by the oil leaving the machine, W: c_p sum over the
+ * outlet ports of rho_k Q_k (T_k - T_in), each density at its port's
+ * pressure (booster: P2 and P3 out; reducer: P1 out, P3 supplies). */
+static double heat_carried(const cb_point *p, const cb_design *d)
+{
+    const double cp = d->specific_heat, tin = p->temp;
+    double h = 0.0;
+    if (!p->reverse)
+        h += oil_density(p, p->p2) * p->q2 * (p->t2 - tin);
+    else
+        h += oil_density(p, p->p1) * p->q1 * (p->t1 - tin);
+    if (p->q3 > 0.0)
+        h += oil_density(p, p->p3) * p->q3 * (p->t3 - tin);
+    return cp * h;
+}
+
+/* Adiabatic (the default, thermal.heat_transfer_w_per_k = 0), the first
+ * law at steady state: the oil leaving carries off exactly the loss power,
+ * c_p sum rho_k Q_k (T_k - T_in) = losses, whatever the split between the
+ * delivery and the case oil (1e-9: round-off). The outlets are warmer than
+ * the inlet, ports where oil enters are at the inlet temperature, and the
+ * mean oil temperature lies between the inlet and the hottest outlet.
+ * Points: booster over 100..400 bar x 5..60 L/min and the reducer. The
+ * scale a designer expects: at the reference point the 1.68 kW of losses
+ * in 0.29 kg/s of oil, c_p 1.9 kJ/(kg K), warm the mixed outlet by ~3 K. */
+static void test_adiabatic_heating_carries_off_the_losses(void **state)
+{
+    (void)state;
+    const cb_conditions cs[] = {booster(200, 20, 20), booster(100, 60, 20), booster(400, 5, 20),
+                                booster(300, 40, 10), reducer(600, 6, 20), reducer(300, 10, 20)};
+    for (size_t i = 0; i < sizeof cs / sizeof *cs; i++) {
+        const cb_point p = solve(&cs[i]);
+        assert_status(&p, CB_POINT_OK);
+        const double losses = cb_losses_total(&p.losses);
+        assert_rel(heat_carried(&p, &ref_design), losses, 1e-9);
+        assert_true(p.heat_ambient == 0.0);
+        const double tin = p.temp, hot = fmax(p.t1, fmax(p.t2, p.t3));
+        if (!p.reverse)
+            assert_true(p.t1 == tin && p.t2 > tin && p.t3 > tin);
+        else
+            assert_true(p.t2 == tin && p.t3 == tin && p.t1 > tin);
+        assert_true(p.t_oil > tin && p.t_oil < hot);
+    }
+    const cb_point r = solve(&cs[0]);
+    const double mixed = (r.t2 * r.q2 * oil_density(&r, r.p2) + r.t3 * r.q3 * oil_density(&r, r.p3)) /
+                         (r.q2 * oil_density(&r, r.p2) + r.q3 * oil_density(&r, r.p3));
+    assert_true(mixed - r.temp > 2.0 && mixed - r.temp < 5.0);
+}
+
+/* Without losses nothing heats the oil: every port at the inlet
+ * temperature exactly (compression heating, T alpha dp / (rho c_p), is not
+ * modelled: it is reversible and the model is isothermal, docs/model.md
+ * §7.6). Booster and reducer. */
+static void test_lossless_machine_does_not_heat_the_oil(void **state)
+{
+    (void)state;
+    cb_conditions cs[] = {booster(200, 20, 20), reducer(600, 6, 20)};
+    for (size_t i = 0; i < 2; i++) {
+        cs[i].losses = 0;
+        const cb_point p = solve(&cs[i]);
+        assert_status(&p, CB_POINT_OK);
+        assert_true(p.t1 == p.temp && p.t2 == p.temp && p.t3 == p.temp && p.t_oil == p.temp);
+    }
+}
+
+/* A housing that gives heat to a cooler ambient (UA = 20 W/K, 20 degC):
+ * what the oil carries off is the losses less that heat,
+ * UA (T_case - T_amb) with the case oil at t3 (booster), to 1e-9; the
+ * outlets are cooler than adiabatic and still warmer than the inlet at
+ * 50 degC (the reference point's ~1.7 kW against ~600 W to the ambient). */
+static void test_heat_to_ambient_leaves_the_oil_cooler(void **state)
+{
+    (void)state;
+    cb_design d = ref_design;
+    d.heat_transfer = 20.0;
+    d.ambient_temp = 20.0 + CB_ZERO_CELSIUS_K;
+    cb_model *m;
+    cb_error err;
+    assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+    const cb_conditions c = booster(200, 20, 20);
+    const cb_point a = solve(&c), b = solve_with(m, &c, NULL);
+    assert_status(&b, CB_POINT_OK);
+    assert_rel(b.heat_ambient, 20.0 * (b.t3 - d.ambient_temp), 1e-12);
+    assert_rel(heat_carried(&b, &d), cb_losses_total(&b.losses) - b.heat_ambient, 1e-9);
+    assert_true(b.t2 < a.t2 && b.t3 < a.t3 && b.t3 > b.temp && b.heat_ambient > 0.0);
+    cb_model_free(m);
+}
+
+/* --thermal at a hot point (400 bar, 3 L/min: ~1.2 kW of losses in
+ * 0.04 kg/s of oil, a mean ~7 K above the 50 degC inlet): the oil
+ * properties are those of the mean oil temperature the losses give (the
+ * reported viscosity is the fluid's at t_oil and p3, to the fixed point's
+ * 0.01 K: 4e-4 relative), reached in a few solves; the viscosity is lower
+ * than at the inlet temperature, and the leakage follows it by eq. 12's
+ * law at the same p1 - p3: (nu_thermal / nu)^x. With the paper's x = +0.4
+ * that is less leakage; with a laminar-gap law (x = -1, leakage ~ 1/nu)
+ * the hot oil leaks more. */
+static void test_thermal_coupling_thins_the_oil_at_a_hot_point(void **state)
+{
+    (void)state;
+    cb_fluid f;
+    cb_error err;
+    assert_int_equal(cb_fluid_from_design(&f, &ref_design, &err), CB_OK);
+    const double xs[] = {0.4, -1.0};
+    for (size_t i = 0; i < 2; i++) {
+        cb_design d = ref_design;
+        d.leak_exponent = xs[i];
+        cb_model *m;
+        assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+        cb_conditions c = booster(400, 3, 20);
+        const cb_point cold = solve_with(m, &c, NULL);
+        c.thermal = 1;
+        const cb_point hot = solve_with(m, &c, NULL);
+        assert_status(&cold, CB_POINT_OK);
+        assert_status(&hot, CB_POINT_OK);
+        assert_true(cold.thermal_iterations == 0);
+        assert_true(hot.thermal_iterations >= 2 && hot.thermal_iterations <= 6);
+        assert_true(hot.t_oil - hot.temp > 4.0 && hot.temp == cold.temp);
+        assert_rel(hot.viscosity, cb_fluid_kinematic_viscosity(&f, hot.t_oil, hot.p3), 4e-4);
+        assert_true(hot.viscosity < 0.9 * cold.viscosity);
+        assert_rel(hot.q_leak_13 / cold.q_leak_13, pow(hot.viscosity / cold.viscosity, xs[i]), 1e-9);
+        if (xs[i] > 0.0)
+            assert_true(hot.q_leak_13 < cold.q_leak_13);
+        else
+            assert_true(hot.q_leak_13 > cold.q_leak_13);
+        cb_model_free(m);
+    }
+}
+
+/* The thermal coupling has no fixed point where the losses would heat the
+ * oil beyond the fluid model's range: oil fed at 118 degC (the model holds
+ * to 120) at the hot point above. The point is not_converged with a reason
+ * naming the coupling, the given quantities echoed; the same point without
+ * the coupling is solved. */
+static void test_thermal_coupling_out_of_the_fluid_range_is_not_converged(void **state)
+{
+    (void)state;
+    cb_conditions c = booster(400, 3, 20);
+    c.temp = 118.0 + CB_ZERO_CELSIUS_K;
+    const cb_point a = solve(&c);
+    assert_status(&a, CB_POINT_OK);
+    c.thermal = 1;
+    const cb_point p = solve(&c);
+    assert_status(&p, CB_POINT_NOT_CONVERGED);
+    assert_non_null(strstr(p.reason, "thermal coupling"));
+    assert_true(p.p1 == c.p1 && p.q1 == c.q1 && p.temp == c.temp && p.efficiency == 0.0);
+}
+
 /* ---- what a designer expects (paper §4) ---------------------------------- */
 
 /* Doubling both friction curves (roller/bushing and piston/bore scales
@@ -1470,6 +1620,11 @@ int main(void)
         cmocka_unit_test(test_booster_and_reducer_at_mirrored_points),
         cmocka_unit_test(test_leakage_sees_the_viscosity_of_the_point),
         cmocka_unit_test(test_mass_is_conserved_over_the_ports_with_compressibility),
+        cmocka_unit_test(test_adiabatic_heating_carries_off_the_losses),
+        cmocka_unit_test(test_lossless_machine_does_not_heat_the_oil),
+        cmocka_unit_test(test_heat_to_ambient_leaves_the_oil_cooler),
+        cmocka_unit_test(test_thermal_coupling_thins_the_oil_at_a_hot_point),
+        cmocka_unit_test(test_thermal_coupling_out_of_the_fluid_range_is_not_converged),
         cmocka_unit_test(test_more_friction_lowers_pressure_ratio_and_efficiency),
         cmocka_unit_test(test_higher_p3_raises_min_chamber_pressure_by_dp3),
         cmocka_unit_test(test_more_leakage_lowers_delivered_flow),

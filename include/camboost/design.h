@@ -131,6 +131,11 @@ typedef struct cb_design {
     double barus_alpha;       /* 1/Pa */
     double vapour_pressure;   /* Pa absolute */
     double temp_min, temp_max;/* K, validity of the fluid model */
+    double specific_heat;     /* J/(kg K), c_p (oil heating, outlet temperatures) */
+
+    /* [thermal] oil heating by the losses (docs/model.md §7.6) */
+    double heat_transfer;     /* W/K, housing to ambient (0: adiabatic) */
+    double ambient_temp;      /* K */
 
     /* [seals] eq. 12: Q = alpha * dp * nu^exponent */
     double head_ring_alpha;   /* head ring (head chamber -> case), SI: m3/s/Pa/(m2/s)^x */

@@ -57,7 +57,21 @@ typedef struct cb_conditions {
     unsigned losses;/* CB_LOSS_* mask; 0 = lossless ideal transformer */
     double guess;   /* Pa: optional first guess of the unknown pressure
                        (e.g. a neighbouring map point's); 0 = none */
+    int thermal;    /* 1: the oil properties at the mean oil temperature the
+                       losses give (t_oil of cb_point), iterated to a fixed
+                       point (CB_THERMAL_TOL_K, at most CB_THERMAL_MAX_ITER
+                       solves; not_converged with a reason otherwise); 0:
+                       at `temp` (the outlet temperatures are reported
+                       either way) */
 } cb_conditions;
+
+/* The thermal coupling's fixed point: settled when the mean oil
+ * temperature moves by less than CB_THERMAL_TOL_K between two solves (the
+ * temperatures are reported to 0.01 degC; 0.01 K moves a VG 46 viscosity
+ * by ~4e-4 at 50 degC), within CB_THERMAL_MAX_ITER solves (each moves the
+ * temperature error by the small factor d(Delta T)/dT: a few solves). */
+#define CB_THERMAL_TOL_K 0.01
+#define CB_THERMAL_MAX_ITER 30
 
 /* Defaults: form P1_Q1, p3 = 20 bar, 50 degC, all losses (paper §4). */
 void cb_conditions_default(cb_conditions *c);
@@ -140,6 +154,15 @@ typedef struct cb_point {
     double torque_pistons, torque_bearing;
     double bearing_radial_load, bearing_axial_load; /* N, mean */
     double viscosity, density; /* oil at the point: m2/s, kg/m3 */
+    /* oil heating (docs/model.md §7.6), K: the temperature at each port
+     * (the inlet temperature `temp` where oil enters; where it leaves,
+     * heated by the losses: the delivered oil takes its port's throttling
+     * and its chambers' commutation losses, the case oil every other loss
+     * less what the housing gives the ambient), the mean oil temperature
+     * (inlet + flow-weighted outlet) / 2, and the heat to the ambient, W */
+    double t1, t2, t3, t_oil;
+    double heat_ambient;
+    int thermal_iterations;    /* solves of the thermal coupling (0 without) */
     int liftoff_steps;         /* grid steps where a roller left the cam */
     int iterations;            /* passes over the lobe the solve took */
 } cb_point;

@@ -17,7 +17,7 @@
 
 static const char map_help[] =
     "usage: camboost map [-d FILE] [--p1 FROM:TO:N] [--q1 FROM:TO:N] [--p3 BAR] [--temp C]\n"
-    "                    [-o DIR] [--threads N] [--step DEG] [--range NAME=MIN:MAX]...\n"
+    "                    [--thermal] [-o DIR] [--threads N] [--step DEG] [--range NAME=MIN:MAX]...\n"
     "                    [--no-plots] [--quiet] [--json]\n\n"
     "Solve the booster over a grid of inlet pressure p1 and inlet flow Q1 (paper\n"
     "§4.1-4.2, figs. 13-16) and write, in DIR:\n"
@@ -36,6 +36,9 @@ static const char map_help[] =
     "                     N from 1 to 1000; N = 1 needs FROM = TO\n"
     "  --p3 BAR           low-pressure port and case (default 20)\n"
     "  --temp C           oil temperature (default 50)\n"
+    "  --thermal          oil properties at the mean oil temperature the losses give\n"
+    "                     (iterated per point; the outlet temperatures t2_c, t3_c are\n"
+    "                     in map.csv either way)\n"
     "  -d, --design FILE  design file (default: the built-in reference)\n"
     "  -o, --output DIR   output directory (default out/map)\n"
     "  --threads N        worker threads, 0 = every core (default 0); the results\n"
@@ -112,6 +115,7 @@ static int parse_map(int argc, char **argv, map_opts *o)
         {"--q1", NULL, CLI_CUSTOM, &o->s.q1, .parse = parse_grid},
         {"--p3", NULL, CLI_REAL, &o->s.base.p3, 0.0, 1000.0, CB_BAR},
         {"--temp", NULL, CLI_REAL, &o->s.base.temp, -273.0, 1000.0, 1.0, CB_ZERO_CELSIUS_K},
+        {"--thermal", NULL, CLI_FLAG, &o->s.base.thermal},
         {"--design", "-d", CLI_TEXT, &o->design},
         {"--output", "-o", CLI_TEXT, &o->outdir},
         {"--threads", NULL, CLI_INT, &o->s.threads, 0, 4096},

@@ -13,7 +13,8 @@
 static const char point_help[] =
     "usage: camboost point (--p1 BAR --q1 LPM | --p2 BAR --q2 LPM | --q1 LPM --p2 BAR |\n"
     "                       --q2 LPM --p1 BAR) [--p3 BAR] [--temp C] [-d FILE]\n"
-    "                      [--reverse] [--lossless] [--step DEG] [--json] [--angles FILE.csv]\n"
+    "                      [--reverse] [--lossless] [--thermal] [--step DEG] [--json]\n"
+    "                      [--angles FILE.csv]\n"
     "                      [--plot-losses DIR]\n\n"
     "Solve one operating point: block speed, the unknown pressure and flows,\n"
     "efficiency, every loss in watts, ripple, cavitation margin.\n\n"
@@ -28,6 +29,9 @@ static const char point_help[] =
     "                     delivering more flow at a lower pressure to P1\n"
     "                     (then --p2/--q2 is the feed, --p1/--q1 the delivery)\n"
     "  --lossless         every loss off: the ideal transformer law\n"
+    "  --thermal          oil properties at the mean oil temperature the losses give\n"
+    "                     (iterated to a fixed point; the outlet temperatures t1_c..t3_c\n"
+    "                     are reported either way)\n"
     "  --step DEG         angular resolution of the model (default 1)\n"
     "  --json             JSON instead of a table\n"
     "  --angles FILE.csv  write the angle-resolved solution over one revolution\n"
@@ -60,6 +64,7 @@ static int parse_point(int argc, char **argv, point_opts *o)
         {"--step", NULL, CLI_REAL, &o->step_deg, 0.01, 10.0},
         {"--reverse", NULL, CLI_FLAG, &o->c.reverse},
         {"--lossless", NULL, CLI_FLAG, &o->lossless},
+        {"--thermal", NULL, CLI_FLAG, &o->c.thermal},
         {"--json", NULL, CLI_FLAG, &o->json},
     };
     int rc = cli_parse("point", argc, argv, opts, sizeof opts / sizeof opts[0]);
