@@ -51,10 +51,11 @@ head_want='p1_bar,q1_lpm,p3_bar,temp_c,status,p2_bar,q2_lpm,q3_lpm,speed_rpm,pre
 if awk -v w="$head_want" 'NR == 1 { exit !(index($0, w) == 1 && $0 ~ /,power_in_w,power_out_w,region$/) }' "$CSV"; then pass; else
     fail "map.csv header: $(awk 'NR == 1' "$CSV")"
 fi
-# every loss column in W, each row as wide as the header
-if awk -F, 'NR == 1 { n = NF; for (i = 15; i <= NF - 3; i++) if ($i !~ /_w$/) exit 1; next }
+# the outlet temperatures, then every loss column in W, each row as wide as the header
+if awk -F, 'NR == 1 { n = NF; if ($15 != "t2_c" || $16 != "t3_c") exit 1
+                      for (i = 17; i <= NF - 3; i++) if ($i !~ /_w$/) exit 1; next }
             NF != n { exit 1 }' "$CSV"; then pass; else
-    fail "map.csv: a loss column without _w or a row of the wrong width"
+    fail "map.csv: no t2_c,t3_c, a loss column without _w or a row of the wrong width"
 fi
 # the last column is the operating region (fig. 16), one of the five names
 if awk -F, 'NR > 1 && $NF !~ /^(valid|counter-productive|inoperable|cavitating|not converged)$/ { exit 1 }' "$CSV"; then pass; else
