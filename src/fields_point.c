@@ -46,11 +46,17 @@ static double viscosity_cst(const void *r) { return ((const cb_point *)r)->visco
      .offset = offsetof(cb_point, member), .scale = CB_LPM, .format = "%.5f",    \
      .when = SOLVED, .group = "volumetric_lpm", .json_key = key}
 
+/* a temperature in K as degC, at solved points */
+#define TEMP(member, nm, desc)                                                   \
+    {.name = nm, .unit = "°C", .description = desc, .type = CB_FIELD_REAL,      \
+     .offset = offsetof(cb_point, member), .shift = -CB_ZERO_CELSIUS_K,         \
+     .format = "%.3f", .when = SOLVED}
+
 static const cb_field point_fields[] = {
     CB_F_REAL(cb_point, p1, "p1_bar", "bar", CB_BAR, "%.4f", ALL, "pressure at port P1 (booster inlet), gauge"),
     CB_F_REAL(cb_point, q1, "q1_lpm", "L/min", CB_LPM, "%.4f", ALL, "flow at P1 (booster: fed in)"),
     CB_F_REAL(cb_point, p3, "p3_bar", "bar", CB_BAR, "%.4f", ALL, "low-pressure port P3 and case, gauge"),
-    {.name = "temp_c", .unit = "°C", .description = "oil temperature", .type = CB_FIELD_REAL,
+    {.name = "temp_c", .unit = "°C", .description = "oil temperature at the inlet (the conditions')", .type = CB_FIELD_REAL,
      .get = temp_c, .format = "%.2f"},
     {.name = "status", .unit = "", .description = "ok, counterproductive, inoperable, cavitating or not_converged",
      .type = CB_FIELD_TEXT, .text = status_text},
@@ -65,9 +71,12 @@ static const cb_field point_fields[] = {
     CB_F_REAL(cb_point, pressure_ratio, "pressure_ratio", "", 1.0, "%.6f", SOLVED, "p2 / p1"),
     CB_F_REAL(cb_point, flow_ratio, "flow_ratio", "", 1.0, "%.6f", SOLVED, "q2 / q1"),
     CB_F_REAL(cb_point, efficiency, "efficiency", "", 1.0, "%.6f", ALL,
-              "booster: p2 Q2 / (p1 Q1) (paper eq. 14); reducer: p1 Q1 / (p2 Q2 + p3 Q3 supplied); 0 when inoperable"),
+              "transformation efficiency (paper eq. 14) in the machine's direction: booster p2 Q2 / (p1 Q1), "
+              "reducer p1 Q1 / (p2 Q2); P3 not counted (a reducer's can exceed 1); 0 when inoperable"),
     CB_F_REAL(cb_point, efficiency_ideal, "efficiency_ideal", "", 1.0, "%.6f", SOLVED,
-              "lossless efficiency at the same p1 and p3"),
+              "lossless eq. 14 at the same p1 and p3: booster (p3/r + p1 - p3) / p1, reducer its inverse (r = D_M / D_P)"),
+    CB_F_REAL(cb_point, efficiency_total, "efficiency_total", "", 1.0, "%.6f", ALL,
+              "total power efficiency over all ports, power_out / power_in (P3 included); 1 when lossless; 0 when inoperable"),
     CB_F_REAL(cb_point, q2_ripple_pct, "q2_ripple_pct", "%", 1.0, "%.4f", SOLVED,
               "P2 flow ripple, 100 (max - min) / (2 mean)"),
     CB_F_REAL(cb_point, q1_ripple_pct, "q1_ripple_pct", "%", 1.0, "%.4f", SOLVED,
@@ -79,21 +88,26 @@ static const cb_field point_fields[] = {
     LOSS(throttle_p1, "throttle_p1_w", "throttle_p1", "throttling in the P1 channels and valve"),
     LOSS(throttle_p2, "throttle_p2_w", "throttle_p2", "throttling in the P2 channels and valve"),
     LOSS(throttle_p3, "throttle_p3_w", "throttle_p3", "throttling in the P3 channels and valve"),
-    LOSS(leak_13, "leak_13_w", "leak_13", "leakage P1 -> P3 (dp Q)"),
+    LOSS(leak_13, "leak_13_w", "leak_13", "leakage P1 -> P3 (mass flow x drop in flow work; dp Q for incompressible oil)"),
     LOSS(leak_23, "leak_23_w", "leak_23", "leakage P2 -> P3"),
     LOSS(leak_21, "leak_21_w", "leak_21", "leakage P2 -> P1"),
     LOSS(friction_rb, "friction_rb_w", "friction_rb", "roller/bushing friction"),
     LOSS(friction_pb, "friction_pb_w", "friction_pb", "piston/bore friction"),
     LOSS(bearing, "bearing_w", "bearing", "rotor bearing (SKF frictional moment x speed)"),
-    LOSS(compress_head, "compress_head_w", "compress_head", "compressibility of the head dead volumes (paper eq. 13)"),
-    LOSS(compress_foot, "compress_foot_w", "compress_foot", "compressibility of the foot dead volumes"),
+    LOSS(compress_head, "compress_head_w", "compress_head",
+         "energy thrown away by the head chambers' sudden switches (paper eq. 13; V dp^2 / (2 K) per switch)"),
+    LOSS(compress_foot, "compress_foot_w", "compress_foot", "the same for the foot chambers"),
     {.name = "losses_total_w", .unit = "W", .description = "sum of the losses", .type = CB_FIELD_REAL,
      .get = losses_total, .format = "%.4f", .when = SOLVED},
     CB_F_REAL(cb_point, power_in, "power_in_w", "W", 1.0, "%.3f", ALL, "sum of p Q over the ports where flow enters"),
     CB_F_REAL(cb_point, power_out, "power_out_w", "W", 1.0, "%.3f", ALL, "sum of p Q over the ports where flow leaves"),
+    CB_F_REAL(cb_point, power_net, "power_net_w", "W", 1.0, "%.3f", SOLVED,
+              "net hydraulic power into the machine: each port's mass flow times the flow work from p3, "
+              "integral dp / rho (power in - power out for incompressible oil; with compressible oil it also "
+              "counts the elastic energy the compressed oil carries)"),
     {.name = "power_balance_error_pct", .unit = "%", .type = CB_FIELD_REAL, .get = balance_pct,
      .format = "%.6f", .when = SOLVED,
-     .description = "100 (power in - power out - losses) / power in"},
+     .description = "100 (power net - losses) / power in"},
     FLOW(q_leak_13, "leak_13_lpm", "leak_13_lpm", "leakage flow P1 -> P3"),
     FLOW(q_leak_23, "leak_23_lpm", "leak_23_lpm", "leakage flow P2 -> P3"),
     FLOW(q_leak_21, "leak_21_lpm", "leak_21_lpm", "leakage flow P2 -> P1"),
@@ -106,6 +120,12 @@ static const cb_field point_fields[] = {
      .type = CB_FIELD_REAL, .get = viscosity_cst, .format = "%.4f"},
     CB_F_REAL(cb_point, density, "oil_density_kgm3", "kg/m3", 1.0, "%.3f", ALL, "oil density at the point"),
     CB_F_INT(cb_point, liftoff_steps, "liftoff_steps", SOLVED, "grid steps where a roller left the cam"),
+    TEMP(t1, "t1_c", "oil temperature at P1: the inlet temperature where oil enters (booster), heated by the losses where it leaves (reducer)"),
+    TEMP(t2, "t2_c", "oil temperature at P2: the booster's delivery, heated by its own passage's losses on top of the case oil's temperature"),
+    TEMP(t3, "t3_c", "oil temperature at P3: the case oil, heated by every other loss, where it leaves (booster); the inlet temperature where P3 supplies"),
+    TEMP(t_oil, "t_oil_c", "mean oil temperature, (inlet + flow-weighted outlet) / 2; with --thermal the oil properties are taken at it"),
+    CB_F_REAL(cb_point, heat_ambient, "heat_ambient_w", "W", 1.0, "%.3f", SOLVED,
+              "heat from the housing to the ambient (0: adiabatic, thermal.heat_transfer_w_per_k = 0)"),
 };
 
 const cb_field_table cb_point_fields = {

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "camboost/compress.h"
 #include "camboost/units.h"
 #include "point_impl.h"
 
@@ -105,7 +106,7 @@ static void fill_outputs(point_eval *e, cb_point *p)
     double qin[4];
     qin[1] = m->k_port[0] * w + e->comp[1] * aw + e->l1;
     qin[2] = m->k_port[1] * w + e->comp[2] * aw + e->l2;
-    qin[3] = -(qin[1] + qin[2]);
+    qin[3] = m->k_port[2] * w + e->comp[3] * aw + e->l3;
     p->p1 = e->p[1];
     p->p2 = e->p[2];
     p->p3 = e->p[3];
@@ -130,17 +131,38 @@ static void fill_outputs(point_eval *e, cb_point *p)
     l->throttle_p1 = e->throttle[1];
     l->throttle_p2 = e->throttle[2];
     l->throttle_p3 = e->throttle[3];
-    /* each path's dp * q; their sum is cb_leak_power */
-    l->leak_13 = (e->p[1] - e->p[3]) * e->q13;
-    l->leak_23 = (e->p[2] - e->p[3]) * e->q23;
-    l->leak_21 = (e->p[2] - e->p[1]) * e->q21;
+    /* the isothermal flow work from p3 to each port, J/kg: (p_k - p3)/rho
+     * for incompressible oil */
+    const int comp = (e->losses & CB_LOSS_COMPRESSIBILITY) != 0;
+    const double tk = e->c->temp;
+    double fw[4] = {0.0, 0.0, 0.0, 0.0};
+    for (int k = 1; k <= 2; k++)
+        fw[k] = comp ? cb_compress_flow_work(&m->fluid, tk, e->p[3], e->p[k])
+                     : (e->p[k] - e->p[3]) / e->rho;
+    const double *rp = e->rho_p;
+    /* each path's mass flow times its drop in flow work (dp q for
+     * incompressible oil); q13 at P1, q23 and q21 at P2 */
+    l->leak_13 = rp[1] * e->q13 * fw[1];
+    l->leak_23 = rp[2] * e->q23 * fw[2];
+    l->leak_21 = rp[2] * e->q21 * (fw[2] - fw[1]);
     l->friction_rb = e->fric_rb;
     l->friction_pb = e->fric_pb;
     l->bearing = e->bearing_moment * aw;
-    l->compress_head = (e->p[1] - e->p[3]) * e->comp[1] * aw;
-    l->compress_foot = (e->p[2] - e->p[3]) * e->comp[2] * aw;
-    const double net = p->power_in - p->power_out;
-    p->balance_error = p->power_in > 0.0 ? (net - cb_losses_total(l)) / p->power_in : 0.0;
+    /* the energy each commutation throws away (eq. 13's switches), N_P per
+     * lobe period of each */
+    l->compress_head = l->compress_foot = 0.0;
+    if (comp)
+        for (int s = 0; s < 4; s++) {
+            const cb_switch *sw = &m->sw[e->dir][s];
+            if (!sw->weight)
+                continue;
+            const double j = cb_compress_switch_loss(&m->fluid, tk, sw->volume, e->p[sw->from], e->p[sw->to]);
+            *(sw->chamber == CB_HEAD ? &l->compress_head : &l->compress_foot) += m->np * j / m->t->period * aw;
+        }
+    /* net hydraulic power in: mass flow times flow work (datum p3: with
+     * mass conserved the datum drops out) */
+    p->power_net = rp[1] * qin[1] * fw[1] + rp[2] * qin[2] * fw[2];
+    p->balance_error = p->power_in > 0.0 ? (p->power_net - cb_losses_total(l)) / p->power_in : 0.0;
     p->q_leak_13 = e->q13;
     p->q_leak_23 = e->q23;
     p->q_leak_21 = e->q21;
@@ -153,15 +175,21 @@ static void fill_outputs(point_eval *e, cb_point *p)
     p->pressure_ratio = p->p2 / p->p1;
     p->flow_ratio = p->q1 > 0.0 ? p->q2 / p->q1 : 0.0;
     const double r = m->t->area_annulus / m->t->area_foot;
+    /* eq. 14 in the machine's direction: the delivered port's p Q over the
+     * feeding port's (P3 not counted, so below 1 for the booster even
+     * without losses, and above 1 for a lossless reducer, whose P3
+     * supplies Q1 - Q2); the total efficiency counts every port. The
+     * lossless eq. 14 at the same p1, p3 follows from (p1 - p3) D_M =
+     * (p2 - p3) D_P: booster (p3/r + p1 - p3)/p1, reducer the inverse. */
+    const double ideal_boost = (p->p3 / r + (p->p1 - p->p3)) / p->p1;
     if (e->dir == 0) {
         p->efficiency = p->p2 * p->q2 / (p->p1 * p->q1);
-        p->efficiency_ideal = (p->p3 / r + (p->p1 - p->p3)) / p->p1;
+        p->efficiency_ideal = ideal_boost;
     } else {
-        /* reducer: P3 supplies (Q1 - Q2) at p3, an input like the feed;
-         * the useful output is p1 Q1 (ideal 1) */
-        p->efficiency = p->power_in > 0.0 ? p->p1 * p->q1 / p->power_in : 0.0;
-        p->efficiency_ideal = 1.0;
+        p->efficiency = p->p2 * p->q2 > 0.0 ? p->p1 * p->q1 / (p->p2 * p->q2) : 0.0;
+        p->efficiency_ideal = 1.0 / ideal_boost;
     }
+    p->efficiency_total = p->power_in > 0.0 ? p->power_out / p->power_in : 0.0;
     /* below the cavitation pressure the quasi-static value is the suction
      * the flow would need, not a pressure the oil can hold */
     p->min_chamber_pressure = isfinite(e->min_fill) ? fmax(e->min_fill, e->p_cav) : p->p3;
@@ -174,7 +202,7 @@ static void fill_outputs(point_eval *e, cb_point *p)
  * inoperable machine delivers nothing at p3), volumes balanced, no trial
  * state passed off as a result. */
 static void report_unsolved(cb_point *p, const cb_conditions *c,
-                            const point_eval *e, int unknown_p2)
+                            double p_cav, int unknown_p2)
 {
     const cb_point_status status = p->status;
     char reason[sizeof p->reason];
@@ -206,7 +234,7 @@ static void report_unsolved(cb_point *p, const cb_conditions *c,
     p->q3 = c->reverse ? p->q2 - p->q1 : p->q1 - p->q2;
     if (p->p1 > 0.0)
         p->pressure_ratio = p->p2 / p->p1;
-    p->min_p3 = e->p_cav;
+    p->min_p3 = p_cav;
     p->min_chamber_pressure = c->p3;
     /* ports as given: what enters and what leaves at which pressure */
     const double qin[4] = {0.0, c->reverse ? -p->q1 : p->q1, c->reverse ? p->q2 : -p->q2, -p->q3};
@@ -231,8 +259,94 @@ static void zero_point(cb_point *p, const cb_conditions *c)
     p->q2 = c->q2;
 }
 
+/* Oil heating of a solved point (docs/model.md §7.6): at steady state all
+ * the loss power heats the oil, less what the housing gives the ambient.
+ * The delivered oil takes the losses of its own passage (the delivering
+ * port's throttling, the delivering chambers' commutations and, in a
+ * reducer, the P2 -> P1 land leak that joins it); every other loss (the
+ * feed's throttling and commutations, whose oil the motor chambers exhaust
+ * into the case, friction and the bearing in the case oil, the leaks that
+ * end in the case, P3's throttling) heats the case oil, one mixed volume
+ * with P3, from which the pump chambers draw and the rest leaves at P3.
+ * Mass flows at the port densities; c_p constant. */
+static void heating(const cb_model *m, const point_eval *e, double t_in, cb_point *p)
+{
+    const cb_losses *l = &p->losses;
+    const double total = cb_losses_total(l);
+    const double own = e->dir == 0 ? l->throttle_p2 + l->compress_foot
+                                   : l->throttle_p1 + l->compress_head + l->leak_21;
+    const double md = e->dir == 0 ? e->rho_p[2] * p->q2 : e->rho_p[1] * p->q1;
+    const double m3 = p->q3 > 0.0 ? e->rho_p[3] * p->q3 : 0.0;
+    const double cp = m->d.specific_heat, ua = m->d.heat_transfer, ta = m->d.ambient_temp;
+    const double case_t = (total - own + cp * (md + m3) * t_in + ua * ta) / (cp * (md + m3) + ua);
+    const double out_t = case_t + own / (cp * md);
+    p->t1 = e->dir == 0 ? t_in : out_t;
+    p->t2 = e->dir == 0 ? out_t : t_in;
+    p->t3 = m3 > 0.0 ? case_t : t_in;
+    p->heat_ambient = ua * (case_t - ta);
+    p->t_oil = 0.5 * (t_in + (md * out_t + m3 * case_t) / (md + m3));
+}
+
+static cb_status solve_once(const cb_model *m, const cb_conditions *c, double t_in,
+                            cb_point *p, cb_point_angles *angles, cb_error *err);
+
+static int point_solved(const cb_point *p)
+{
+    return p->status == CB_POINT_OK || p->status == CB_POINT_COUNTERPRODUCTIVE ||
+           p->status == CB_POINT_CAVITATING;
+}
+
 cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
                          cb_point *p, cb_point_angles *angles, cb_error *err)
+{
+    if (!c->thermal)
+        return solve_once(m, c, c->temp, p, angles, err);
+    /* the thermal coupling: the oil properties at the mean oil temperature
+     * the losses give, by fixed-point iteration from the inlet temperature
+     * (each solve starts from the last one's unknown pressure) */
+    cb_conditions ci = *c;
+    ci.thermal = 0;
+    const int unknown_p2 = c->form == CB_FORM_P1_Q1 || c->form == CB_FORM_Q2_P1;
+    double t = c->temp, change = 0.0;
+    for (int it = 1; it <= CB_THERMAL_MAX_ITER; it++) {
+        ci.temp = t;
+        const cb_status st = solve_once(m, &ci, c->temp, p, angles, err);
+        if (st != CB_OK)
+            return st;
+        p->thermal_iterations = it;
+        if (!point_solved(p))
+            return CB_OK; /* inoperable or not converged at this temperature: as it is */
+        change = p->t_oil - t;
+        if (fabs(change) <= CB_THERMAL_TOL_K)
+            return CB_OK;
+        const double t_lo = m->fluid.p.t_min_k, t_hi = m->fluid.p.t_max_k;
+        if (!(p->t_oil >= t_lo && p->t_oil <= t_hi)) {
+            const double t_oil = p->t_oil;
+            p->status = CB_POINT_NOT_CONVERGED;
+            snprintf(p->reason, sizeof p->reason,
+                     "thermal coupling: the losses bring the oil to a mean %.1f degC, outside the fluid "
+                     "model's range [%.1f, %.1f] degC", t_oil - CB_ZERO_CELSIUS_K,
+                     t_lo - CB_ZERO_CELSIUS_K, t_hi - CB_ZERO_CELSIUS_K);
+            report_unsolved(p, c, cb_fluid_cavitation_pressure(&m->fluid), unknown_p2);
+            p->temp = p->t1 = p->t2 = p->t3 = p->t_oil = c->temp;
+            p->thermal_iterations = it;
+            return CB_OK;
+        }
+        ci.guess = unknown_p2 ? p->p2 : p->p1;
+        t = p->t_oil;
+    }
+    p->status = CB_POINT_NOT_CONVERGED;
+    snprintf(p->reason, sizeof p->reason,
+             "thermal coupling did not settle in %d solves (mean oil temperature %.2f degC, last change %.3g K)",
+             CB_THERMAL_MAX_ITER, t - CB_ZERO_CELSIUS_K, change);
+    report_unsolved(p, c, cb_fluid_cavitation_pressure(&m->fluid), unknown_p2);
+    p->temp = p->t1 = p->t2 = p->t3 = p->t_oil = c->temp;
+    p->thermal_iterations = CB_THERMAL_MAX_ITER;
+    return CB_OK;
+}
+
+static cb_status solve_once(const cb_model *m, const cb_conditions *c, double t_in,
+                            cb_point *p, cb_point_angles *angles, cb_error *err)
 {
     cb_status st = cb_conditions_check(m, c, err);
     if (st != CB_OK)
@@ -291,7 +405,7 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
                  !rc.any_speed ? "leakage takes the whole feed flow: the block cannot turn"
                  : starved    ? "the feed flow is below the leakage at the feed pressure this delivery needs"
                               : "losses exceed what the feed can drive even with no pressure rise");
-        report_unsolved(p, c, &e, unknown_p2);
+        report_unsolved(p, c, e.p_cav, unknown_p2);
         goto done;
     }
     if (rr != POINT_ROOT_OK) {
@@ -309,7 +423,7 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
             snprintf(p->reason, sizeof p->reason,
                      "no delivered pressure between %.1f and %.1f bar balances the rotor torque",
                      c->p3 / CB_BAR, x_max / CB_BAR);
-        report_unsolved(p, c, &e, unknown_p2);
+        report_unsolved(p, c, e.p_cav, unknown_p2);
         goto done;
     }
     fill_outputs(&e, p);
@@ -320,7 +434,7 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
         snprintf(p->reason, sizeof p->reason,
                  "leakage and compressibility exceed the pump's delivery at %.0f bar: no boosted flow",
                  (e.dir == 0 ? p->p2 : p->p1) / CB_BAR);
-        report_unsolved(p, c, &e, unknown_p2);
+        report_unsolved(p, c, e.p_cav, unknown_p2);
         goto done;
     }
     point_port_flows(&e, q);
@@ -342,8 +456,11 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
     } else {
         p->status = CB_POINT_OK;
     }
+    heating(m, &e, t_in, p);
 done:
-    p->temp = c->temp;
+    p->temp = t_in;
+    if (!point_solved(p)) /* nothing runs: the oil stays at the inlet temperature */
+        p->t1 = p->t2 = p->t3 = p->t_oil = t_in;
     for (int k = 1; k <= 3; k++)
         free(q[k]);
     return out;

@@ -79,6 +79,29 @@ static double cavitation_pressure(const cb_design *d)
     return d->vapour_pressure - CB_FLUID_P_ATM_PA;
 }
 
+/* The reference oil's density at the point's temperature and a pressure. */
+static double oil_density(const cb_point *p, double pa)
+{
+    cb_fluid f;
+    cb_error err;
+    assert_int_equal(cb_fluid_from_design(&f, &ref_design, &err), CB_OK);
+    return cb_fluid_density(&f, p->temp, pa);
+}
+
+/* Isothermal flow work from p_a to p_b, integral dp / rho, J/kg, by the
+ * composite Simpson rule on 2000 intervals of the reference oil's density
+ * (independent of the library's quadrature; error ~1e-16 relative for this
+ * smooth integrand). */
+static double flow_work(const cb_point *p, double pa, double pb)
+{
+    const int n = 2000;
+    const double h = (pb - pa) / n;
+    double s = 1.0 / oil_density(p, pa) + 1.0 / oil_density(p, pb);
+    for (int i = 1; i < n; i++)
+        s += (i % 2 ? 4.0 : 2.0) / oil_density(p, pa + i * h);
+    return s * h / 3.0;
+}
+
 /* Booster point: p1 [bar], Q1 [L/min] known. */
 static cb_conditions booster(double p1_bar, double q1_lpm, double p3_bar)
 {
@@ -238,6 +261,7 @@ static void test_lossless_booster_is_the_ideal_transformer(void **state)
                 assert_rel(p.q3, c.q1 - c.q1 / r, TOL_IDEAL);
                 assert_rel(p.efficiency, eta, TOL_IDEAL);
                 assert_rel(p.efficiency_ideal, eta, TOL_IDEAL);
+                assert_rel(p.efficiency_total, 1.0, TOL_IDEAL);
                 assert_rel(p.pressure_ratio, p2 / c.p1, TOL_IDEAL);
                 assert_rel(p.flow_ratio, 1.0 / r, TOL_IDEAL);
                 assert_rel(p.speed_rpm, c.q1 / s.motor_displacement * 60.0, TOL_IDEAL);
@@ -250,10 +274,12 @@ static void test_lossless_booster_is_the_ideal_transformer(void **state)
 /* Turned the other way the same machine reduces pressure and multiplies
  * flow (paper §2.2): P2 feeds at p2 with Q2 and P1 delivers p1 = p3 +
  * (p2 - p3)/r at Q1 = r Q2, P3 supplying the difference (Q3 = -(r - 1) Q2).
- * The reducer efficiency p1 Q1 / (p2 Q2 + p3 Q3_supplied) is then exactly 1
- * (energy conservation), as is its ideal value; the block turns backwards
- * (omega < 0). Grid: p2 100..900 bar, Q2 1..15 L/min, p3 0..40 bar,
- * TOL_IDEAL. */
+ * The total efficiency over all ports, p1 Q1 / (p2 Q2 + p3 Q3_supplied), is
+ * then exactly 1 (energy conservation); eq. 14 in the reducer's direction,
+ * p1 Q1 / (p2 Q2) = r p1 / p2, is above 1 by the P3 power it leaves out and
+ * is the inverse of the booster's lossless eq. 14 at the same p1, p3; the
+ * block turns backwards (omega < 0). Grid: p2 100..900 bar, Q2 1..15 L/min,
+ * p3 0..40 bar, TOL_IDEAL. */
 static void test_lossless_reducer_is_the_ideal_transformer_backwards(void **state)
 {
     (void)state;
@@ -272,11 +298,55 @@ static void test_lossless_reducer_is_the_ideal_transformer_backwards(void **stat
                 assert_rel(p.q2, c.q2, TOL_IDEAL);
                 assert_rel(p.q1, r * c.q2, TOL_IDEAL);
                 assert_rel(p.q3, -(r - 1.0) * c.q2, TOL_IDEAL);
-                assert_rel(p.efficiency, 1.0, TOL_IDEAL);
-                assert_rel(p.efficiency_ideal, 1.0, TOL_IDEAL);
+                const double p1 = c.p3 + (c.p2 - c.p3) / r;
+                assert_rel(p.efficiency, r * p1 / c.p2, TOL_IDEAL);
+                assert_rel(p.efficiency_ideal, p1 / (c.p3 / r + p1 - c.p3), TOL_IDEAL);
+                assert_rel(p.efficiency_total, 1.0, TOL_IDEAL);
                 assert_rel(p.power_in, p.power_out, TOL_IDEAL);
                 assert_true(p.omega < 0.0);
                 assert_int_equal(p.reverse, 1);
+            }
+}
+
+/* A booster and a reducer at mirrored points: the booster fed at (p1, Q1)
+ * delivers (p2, Q2); the reducer fed at that (p2, Q2) delivers (p1', Q1').
+ * Without losses the round trip gives back (p1, Q1), so the product of the
+ * two eq. 14 efficiencies, p1' Q1' / (p1 Q1), is 1 and each total efficiency
+ * is 1. With every loss both passes lose: p1' < p1 and Q1' < Q1, the
+ * product and each total efficiency are below 1, each eq. 14 below its
+ * lossless value. Points: p1 100..300 bar x Q1 10..40 L/min. */
+static void test_booster_and_reducer_at_mirrored_points(void **state)
+{
+    (void)state;
+    const double p1s[] = {100, 200, 300}, q1s[] = {10, 20, 40};
+    for (int lossy = 0; lossy <= 1; lossy++)
+        for (size_t i = 0; i < 3; i++)
+            for (size_t j = 0; j < 3; j++) {
+                cb_conditions cb = booster(p1s[i], q1s[j], 20);
+                cb.losses = lossy ? CB_LOSS_ALL : 0u;
+                const cb_point b = solve(&cb);
+                assert_status(&b, CB_POINT_OK);
+                cb_conditions cr = reducer(b.p2 / CB_BAR, b.q2 / CB_LPM, 20);
+                cr.losses = cb.losses;
+                const cb_point rd = solve(&cr);
+                assert_status(&rd, CB_POINT_OK);
+                const double trip = b.efficiency * rd.efficiency;
+                assert_rel(trip, rd.p1 * rd.q1 / (b.p1 * b.q1), 1e-12);
+                if (!lossy) {
+                    assert_rel(rd.p1, b.p1, TOL_IDEAL);
+                    assert_rel(rd.q1, b.q1, TOL_IDEAL);
+                    assert_rel(trip, 1.0, TOL_IDEAL);
+                    assert_rel(b.efficiency_total, 1.0, TOL_IDEAL);
+                    assert_rel(rd.efficiency_total, 1.0, TOL_IDEAL);
+                    continue;
+                }
+                assert_true(rd.p1 < b.p1 && rd.q1 < b.q1 && trip < 1.0);
+                const cb_point *pts[2] = {&b, &rd};
+                for (int k = 0; k < 2; k++) {
+                    const cb_point *p = pts[k];
+                    assert_true(p->efficiency_total > 0.0 && p->efficiency_total < 1.0);
+                    assert_true(p->efficiency < p->efficiency_ideal);
+                }
             }
 }
 
@@ -284,8 +354,12 @@ static void test_lossless_reducer_is_the_ideal_transformer_backwards(void **stat
 
 /* Check one solved point's power bookkeeping: power_in/out are the sums of
  * p Q over the ports where oil enters/leaves (booster: P1 in, P2 and P3 out;
- * reducer: P2 and P3 in, P1 out) to round-off; balance_error is
- * (in - out - losses)/in as documented; it closes to `tol`. */
+ * reducer: P2 and P3 in, P1 out) to round-off; the net hydraulic power is
+ * each port's mass flow rho_k Q_k times the flow work from p3 (computed
+ * here from the oil's density, not taken from the library), and it equals
+ * the sum of the losses to `tol` (the first law at periodic steady state:
+ * with compressible oil, p Q alone does not balance, since the oil carries
+ * elastic energy in and out); balance_error is (net - losses)/in. */
 static void check_balance(const cb_point *p, int reverse, double tol)
 {
     char buf[400];
@@ -300,9 +374,15 @@ static void check_balance(const cb_point *p, int reverse, double tol)
         assert_rel_msg(p->power_out, p->p1 * p->q1, 1e-12, buf);
     }
     const double losses = cb_losses_total(&p->losses);
-    const double residual = (p->power_in - p->power_out - losses) / p->power_in;
-    if (!(fabs(residual - p->balance_error) <= 1e-12))
-        fail_msg("balance_error %g but (in - out - losses)/in = %g at %s",
+    /* flows into the machine */
+    const double s = reverse ? -1.0 : 1.0;
+    const double q1in = s * p->q1, q2in = -s * p->q2;
+    const double net = oil_density(p, p->p1) * q1in * flow_work(p, p->p3, p->p1) +
+                       oil_density(p, p->p2) * q2in * flow_work(p, p->p3, p->p2);
+    assert_rel_msg(p->power_net, net, 1e-9, buf);
+    const double residual = (net - losses) / p->power_in;
+    if (!(fabs(residual - p->balance_error) <= 1e-9))
+        fail_msg("balance_error %g but (net - losses)/in = %g at %s",
                  p->balance_error, residual, buf);
     if (!(fabs(residual) <= tol))
         fail_msg("power balance off by %.3g %% of power_in (in %.1f W, out %.1f W, "
@@ -359,6 +439,156 @@ static void test_power_balance_closes_over_the_reducer_map(void **state)
         }
     if (ok < 0.9 * all)
         fail_msg("only %d of %d reducer map points are ok", ok, all);
+}
+
+/* ---- oil heating ----------------------------------------------------------- */
+
+/* Heat carried off by the oil leaving the machine, W: c_p sum over the
+ * outlet ports of rho_k Q_k (T_k - T_in), each density at its port's
+ * pressure (booster: P2 and P3 out; reducer: P1 out, P3 supplies). */
+static double heat_carried(const cb_point *p, const cb_design *d)
+{
+    const double cp = d->specific_heat, tin = p->temp;
+    double h = 0.0;
+    if (!p->reverse)
+        h += oil_density(p, p->p2) * p->q2 * (p->t2 - tin);
+    else
+        h += oil_density(p, p->p1) * p->q1 * (p->t1 - tin);
+    if (p->q3 > 0.0)
+        h += oil_density(p, p->p3) * p->q3 * (p->t3 - tin);
+    return cp * h;
+}
+
+/* Adiabatic (the default, thermal.heat_transfer_w_per_k = 0), the first
+ * law at steady state: the oil leaving carries off exactly the loss power,
+ * c_p sum rho_k Q_k (T_k - T_in) = losses, whatever the split between the
+ * delivery and the case oil (1e-9: round-off). The outlets are warmer than
+ * the inlet, ports where oil enters are at the inlet temperature, and the
+ * mean oil temperature lies between the inlet and the hottest outlet.
+ * Points: booster over 100..400 bar x 5..60 L/min and the reducer. The
+ * scale a designer expects: at the reference point the 1.68 kW of losses
+ * in 0.29 kg/s of oil, c_p 1.9 kJ/(kg K), warm the mixed outlet by ~3 K. */
+static void test_adiabatic_heating_carries_off_the_losses(void **state)
+{
+    (void)state;
+    const cb_conditions cs[] = {booster(200, 20, 20), booster(100, 60, 20), booster(400, 5, 20),
+                                booster(300, 40, 10), reducer(600, 6, 20), reducer(300, 10, 20)};
+    for (size_t i = 0; i < sizeof cs / sizeof *cs; i++) {
+        const cb_point p = solve(&cs[i]);
+        assert_status(&p, CB_POINT_OK);
+        const double losses = cb_losses_total(&p.losses);
+        assert_rel(heat_carried(&p, &ref_design), losses, 1e-9);
+        assert_true(p.heat_ambient == 0.0);
+        const double tin = p.temp, hot = fmax(p.t1, fmax(p.t2, p.t3));
+        if (!p.reverse)
+            assert_true(p.t1 == tin && p.t2 > tin && p.t3 > tin);
+        else
+            assert_true(p.t2 == tin && p.t3 == tin && p.t1 > tin);
+        assert_true(p.t_oil > tin && p.t_oil < hot);
+    }
+    const cb_point r = solve(&cs[0]);
+    const double mixed = (r.t2 * r.q2 * oil_density(&r, r.p2) + r.t3 * r.q3 * oil_density(&r, r.p3)) /
+                         (r.q2 * oil_density(&r, r.p2) + r.q3 * oil_density(&r, r.p3));
+    assert_true(mixed - r.temp > 2.0 && mixed - r.temp < 5.0);
+}
+
+/* Without losses nothing heats the oil: every port at the inlet
+ * temperature exactly (compression heating, T alpha dp / (rho c_p), is not
+ * modelled: it is reversible and the model is isothermal, docs/model.md
+ * §7.6). Booster and reducer. */
+static void test_lossless_machine_does_not_heat_the_oil(void **state)
+{
+    (void)state;
+    cb_conditions cs[] = {booster(200, 20, 20), reducer(600, 6, 20)};
+    for (size_t i = 0; i < 2; i++) {
+        cs[i].losses = 0;
+        const cb_point p = solve(&cs[i]);
+        assert_status(&p, CB_POINT_OK);
+        assert_true(p.t1 == p.temp && p.t2 == p.temp && p.t3 == p.temp && p.t_oil == p.temp);
+    }
+}
+
+/* A housing that gives heat to a cooler ambient (UA = 20 W/K, 20 degC):
+ * what the oil carries off is the losses less that heat,
+ * UA (T_case - T_amb) with the case oil at t3 (booster), to 1e-9; the
+ * outlets are cooler than adiabatic and still warmer than the inlet at
+ * 50 degC (the reference point's ~1.7 kW against ~600 W to the ambient). */
+static void test_heat_to_ambient_leaves_the_oil_cooler(void **state)
+{
+    (void)state;
+    cb_design d = ref_design;
+    d.heat_transfer = 20.0;
+    d.ambient_temp = 20.0 + CB_ZERO_CELSIUS_K;
+    cb_model *m;
+    cb_error err;
+    assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+    const cb_conditions c = booster(200, 20, 20);
+    const cb_point a = solve(&c), b = solve_with(m, &c, NULL);
+    assert_status(&b, CB_POINT_OK);
+    assert_rel(b.heat_ambient, 20.0 * (b.t3 - d.ambient_temp), 1e-12);
+    assert_rel(heat_carried(&b, &d), cb_losses_total(&b.losses) - b.heat_ambient, 1e-9);
+    assert_true(b.t2 < a.t2 && b.t3 < a.t3 && b.t3 > b.temp && b.heat_ambient > 0.0);
+    cb_model_free(m);
+}
+
+/* --thermal at a hot point (400 bar, 3 L/min: ~1.2 kW of losses in
+ * 0.04 kg/s of oil, a mean ~7 K above the 50 degC inlet): the oil
+ * properties are those of the mean oil temperature the losses give (the
+ * reported viscosity is the fluid's at t_oil and p3, to the fixed point's
+ * 0.01 K: 4e-4 relative), reached in a few solves; the viscosity is lower
+ * than at the inlet temperature, and the leakage follows it by eq. 12's
+ * law at the same p1 - p3: (nu_thermal / nu)^x. With the paper's x = +0.4
+ * that is less leakage; with a laminar-gap law (x = -1, leakage ~ 1/nu)
+ * the hot oil leaks more. */
+static void test_thermal_coupling_thins_the_oil_at_a_hot_point(void **state)
+{
+    (void)state;
+    cb_fluid f;
+    cb_error err;
+    assert_int_equal(cb_fluid_from_design(&f, &ref_design, &err), CB_OK);
+    const double xs[] = {0.4, -1.0};
+    for (size_t i = 0; i < 2; i++) {
+        cb_design d = ref_design;
+        d.leak_exponent = xs[i];
+        cb_model *m;
+        assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+        cb_conditions c = booster(400, 3, 20);
+        const cb_point cold = solve_with(m, &c, NULL);
+        c.thermal = 1;
+        const cb_point hot = solve_with(m, &c, NULL);
+        assert_status(&cold, CB_POINT_OK);
+        assert_status(&hot, CB_POINT_OK);
+        assert_true(cold.thermal_iterations == 0);
+        assert_true(hot.thermal_iterations >= 2 && hot.thermal_iterations <= 6);
+        assert_true(hot.t_oil - hot.temp > 4.0 && hot.temp == cold.temp);
+        assert_rel(hot.viscosity, cb_fluid_kinematic_viscosity(&f, hot.t_oil, hot.p3), 4e-4);
+        assert_true(hot.viscosity < 0.9 * cold.viscosity);
+        assert_rel(hot.q_leak_13 / cold.q_leak_13, pow(hot.viscosity / cold.viscosity, xs[i]), 1e-9);
+        if (xs[i] > 0.0)
+            assert_true(hot.q_leak_13 < cold.q_leak_13);
+        else
+            assert_true(hot.q_leak_13 > cold.q_leak_13);
+        cb_model_free(m);
+    }
+}
+
+/* The thermal coupling has no fixed point where the losses would heat the
+ * oil beyond the fluid model's range: oil fed at 118 degC (the model holds
+ * to 120) at the hot point above. The point is not_converged with a reason
+ * naming the coupling, the given quantities echoed; the same point without
+ * the coupling is solved. */
+static void test_thermal_coupling_out_of_the_fluid_range_is_not_converged(void **state)
+{
+    (void)state;
+    cb_conditions c = booster(400, 3, 20);
+    c.temp = 118.0 + CB_ZERO_CELSIUS_K;
+    const cb_point a = solve(&c);
+    assert_status(&a, CB_POINT_OK);
+    c.thermal = 1;
+    const cb_point p = solve(&c);
+    assert_status(&p, CB_POINT_NOT_CONVERGED);
+    assert_non_null(strstr(p.reason, "thermal coupling"));
+    assert_true(p.p1 == c.p1 && p.q1 == c.q1 && p.temp == c.temp && p.efficiency == 0.0);
 }
 
 /* ---- what a designer expects (paper §4) ---------------------------------- */
@@ -437,6 +667,43 @@ static void test_more_leakage_lowers_delivered_flow(void **state)
         assert_rel(b.q_leak_21, 3.0 * a.q_leak_21 * (b.p2 - b.p1) / (a.p2 - a.p1), TOL_IDEAL);
     }
     cb_model_free(m);
+}
+
+/* The rings and lands leak through the same oil as every other sub-model:
+ * the viscosity the point reports (at the temperature and p3, docs/model.md
+ * §8.5). The P1 -> P3 path carries only p1 - p3 (head ring on P1, foot ring
+ * from a head on P1 to a foot on P3, land), fixed in the (p1, Q1) form, so
+ * changing the Barus coefficient (0 -> 50 1/GPa) scales it by exactly the
+ * ratio of the reported viscosities to the eq. 12 exponent: e^(0.4 * 50e-9
+ * * p3) = 1.083 at p3 = 40 bar, and 1 at p3 = 0, where Barus does nothing.
+ * (A leakage at the 0 bar viscosity would not move at all at 40 bar.)
+ * TOL_IDEAL: the path flow at given port pressures involves no root. */
+static void test_leakage_sees_the_viscosity_of_the_point(void **state)
+{
+    (void)state;
+    cb_design d0 = ref_design, d50 = ref_design;
+    d0.barus_alpha = 0.0;
+    d50.barus_alpha = 50e-9;
+    cb_model *m0, *m50;
+    cb_error err;
+    assert_int_equal(cb_model_create(&d0, 1.0 * CB_DEG, &m0, &err), CB_OK);
+    assert_int_equal(cb_model_create(&d50, 1.0 * CB_DEG, &m50, &err), CB_OK);
+    const double p3s[] = {0.0, 40.0};
+    for (size_t i = 0; i < 2; i++) {
+        const cb_conditions c = booster(200, 20, p3s[i]);
+        const cb_point a = solve_with(m0, &c, NULL), b = solve_with(m50, &c, NULL);
+        /* at p3 = 0 the filling chambers cavitate: solved all the same */
+        assert_status(&a, p3s[i] == 0.0 ? CB_POINT_CAVITATING : CB_POINT_OK);
+        assert_status(&b, p3s[i] == 0.0 ? CB_POINT_CAVITATING : CB_POINT_OK);
+        const double ratio = pow(b.viscosity / a.viscosity, ref_design.leak_exponent);
+        assert_rel(b.q_leak_13 / a.q_leak_13, ratio, TOL_IDEAL);
+        if (p3s[i] == 0.0)
+            assert_rel(ratio, 1.0, 1e-12);
+        else
+            assert_rel(ratio, exp(0.4 * 50e-9 * 40e5), 1e-3);
+    }
+    cb_model_free(m0);
+    cb_model_free(m50);
 }
 
 /* Hotter oil is thinner (Walther, ASTM D341): the viscosity reported at
@@ -530,7 +797,9 @@ static void test_feed_flow_continuity_sets_the_speed(void **state)
         const cb_point p = solve(&c);
         assert_status(&p, CB_POINT_OK);
         const double n = p.speed_rpm / 60.0;
-        assert_rel_msg(s.motor_displacement * n + p.q_comp_head + p.q_leak_13 - p.q_leak_21,
+        /* the P2 -> P1 leak, a volume at P2, arrives with the same mass */
+        const double r21 = oil_density(&p, p.p2) / oil_density(&p, p.p1);
+        assert_rel_msg(s.motor_displacement * n + p.q_comp_head + p.q_leak_13 - p.q_leak_21 * r21,
                        p.q1, TOL_IDEAL, "P1 continuity");
         assert_rel_msg(s.pump_displacement * n - p.q_comp_foot - p.q_leak_23 - p.q_leak_21,
                        p.q2, TOL_IDEAL * p.q1 / p.q2, "P2 continuity");
@@ -870,6 +1139,59 @@ static void test_angle_record_agrees_with_the_means(void **state)
  * reference's ramp joints fall on grid nodes, so only round-off remains
  * (~1e-15 seen); a flow counted at the wrong sign, a leak counted once, or
  * a chamber left out is off by O(1e-2..1). */
+/* Mass is conserved over the ports with the compressibility on: the oil a
+ * chamber's compression draws from P1 or P2 (a volume at the high port) is
+ * returned to P3 by its expansion as a larger volume at p3 (V_D rho_k /
+ * rho_3 - V_D), the kinematic displacement passes at each port's density,
+ * and each leak keeps its mass from one port to another. Over a revolution
+ * of the angle record, sum_k rho_k Q_k,in = 0 to 1e-9 of rho Q1 (the
+ * densities from the fluid model at the port pressures, the flows the
+ * record's), and so for the point's mean flows; the volumes do not
+ * balance (the oil leaves P2 compressed and P3 expanded: Q1 - Q2 - Q3 is
+ * -0.07 L/min at the reference point, above 0.03 L/min at each point
+ * here). Reference design with 3 x the ring and land leakage and 2 x the
+ * dead volumes, so that neither flow is small; booster at two points and
+ * the reducer. */
+static void test_mass_is_conserved_over_the_ports_with_compressibility(void **state)
+{
+    (void)state;
+    cb_design d = ref_design;
+    d.head_ring_alpha *= 3.0;
+    d.foot_ring_alpha *= 3.0;
+    d.dist_alpha_13 *= 3.0;
+    d.dist_alpha_23 *= 3.0;
+    d.dist_alpha_21 *= 3.0;
+    d.head_dead_volume *= 2.0;
+    d.foot_dead_volume *= 2.0;
+    cb_model *m;
+    cb_error err;
+    assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+    cb_point_angles a;
+    assert_int_equal(cb_point_angles_create(m, &a, &err), CB_OK);
+    const cb_conditions conds[] = {booster(200, 20, 20), booster(350, 45, 20), reducer(600, 6, 20)};
+    for (size_t ci = 0; ci < 3; ci++) {
+        const cb_point p = solve_with(m, &conds[ci], &a);
+        assert_status(&p, CB_POINT_OK);
+        const double s1 = conds[ci].reverse ? -1.0 : 1.0;
+        const double r1 = oil_density(&p, p.p1), r2 = oil_density(&p, p.p2), r3 = oil_density(&p, p.p3);
+        double mass = 0.0;
+        for (int j = 0; j < a.steps; j++)
+            mass += r1 * s1 * a.q_port1[j] - r2 * s1 * a.q_port2[j] - r3 * a.q_port3[j];
+        mass /= a.steps;
+        const double scale = r1 * p.q1;
+        if (!(fabs(mass) <= 1e-9 * scale))
+            fail_msg("record: net mass into the machine %g of rho Q1", mass / scale);
+        const double mean = r1 * s1 * p.q1 - r2 * s1 * p.q2 - r3 * p.q3;
+        if (!(fabs(mean) <= 1e-9 * scale))
+            fail_msg("point: net mass into the machine %g of rho Q1", mean / scale);
+        const double volume = s1 * p.q1 - s1 * p.q2 - p.q3;
+        if (!(fabs(volume) > 0.03 * CB_LPM))
+            fail_msg("volume imbalance %g L/min: the compressibility is not exercised", volume / CB_LPM);
+    }
+    cb_point_angles_free(&a);
+    cb_model_free(m);
+}
+
 static void test_volume_is_conserved_at_every_angle(void **state)
 {
     (void)state;
@@ -1048,8 +1370,14 @@ static void test_inoperable_corner_has_no_spurious_not_converged(void **state)
 }
 
 /* Whatever the status, the known port quantities come back as given
- * (TOL_IDEAL), and volumes are conserved: forward Q1 = Q2 + Q3, reverse
- * Q2 = Q1 - Q3 (P3 supplying). What it guards at inoperable points: the
+ * (TOL_IDEAL), and mass is conserved: forward rho1 Q1 = rho2 Q2 + rho3 Q3,
+ * reverse rho2 Q2 = rho1 Q1 - rho3 Q3 (P3 supplying), each density at its
+ * port's pressure (at an unsolved point, nothing runs: volumes balance).
+ * At a solved point this is the commutation accounting: the compressions
+ * draw from P1 and P2, the expansions give P3 what the expanded oil no
+ * longer fits in, and the kinematic displacement must match the switch
+ * volumes (a Q3 from a volume balance is 0.07 L/min too small at the
+ * reference point). What it guards at inoperable points: the
  * reported flows must not be rebuilt from a trial state (a negative trial
  * speed where leakage takes the whole feed would report a feed other than
  * the given one), and zeroing the delivery must zero its share of Q3.
@@ -1081,7 +1409,13 @@ static void test_known_quantities_echoed_and_volume_conserved_at_every_status(vo
         const int q1_known = c->form == CB_FORM_P1_Q1 || c->form == CB_FORM_Q1_P2;
         const double pk = p1_known ? p.p1 : p.p2, pw = p1_known ? c->p1 : c->p2;
         const double qk = q1_known ? p.q1 : p.q2, qw = q1_known ? c->q1 : c->q2;
-        const double q3 = c->reverse ? p.q2 - p.q1 : p.q1 - p.q2;
+        /* a solved point conserves mass (the oil is compressible); an
+         * unsolved one reports the given flows with volumes balanced */
+        const int solved = p.status == CB_POINT_OK || p.status == CB_POINT_COUNTERPRODUCTIVE ||
+                           p.status == CB_POINT_CAVITATING;
+        const double r1 = solved ? oil_density(&p, p.p1) / oil_density(&p, p.p3) : 1.0;
+        const double r2 = solved ? oil_density(&p, p.p2) / oil_density(&p, p.p3) : 1.0;
+        const double q3 = c->reverse ? r2 * p.q2 - r1 * p.q1 : r1 * p.q1 - r2 * p.q2;
         const double scale = fmax(p.q1, p.q2);
         char what[120] = "";
         if (!(fabs(pk - pw) <= TOL_IDEAL * pw))
@@ -1089,7 +1423,7 @@ static void test_known_quantities_echoed_and_volume_conserved_at_every_status(vo
         else if (!(fabs(qk - qw) <= TOL_IDEAL * qw))
             snprintf(what, sizeof what, "known Q %.6g L/min, given %.6g", qk / CB_LPM, qw / CB_LPM);
         else if (!(fabs(p.q3 - q3) <= TOL_IDEAL * scale))
-            snprintf(what, sizeof what, "Q3 %.6g L/min, volume balance wants %.6g",
+            snprintf(what, sizeof what, "Q3 %.6g L/min, mass balance wants %.6g",
                      p.q3 / CB_LPM, q3 / CB_LPM);
         if (what[0]) {
             char one[400], buf[300];
@@ -1103,9 +1437,10 @@ static void test_known_quantities_echoed_and_volume_conserved_at_every_status(vo
         fail_msg("%d of %d points:%s", n_bad, n, bad);
 }
 
-/* Efficiency is a ratio of output to input power, between 0 and 1 at every
- * point of any status (booster: at most eta_ideal < 1; reducer: at most 1),
- * and the port flows are magnitudes >= 0 (point.h). What it guards: a
+/* The total efficiency is a ratio of output to input power, between 0 and
+ * 1 at every point of any status; eq. 14 is between 0 and its lossless
+ * value (booster: eta_ideal < 1; reducer: 1 / the booster's, above 1) at
+ * a solved point and 0 at any other; and the port flows are magnitudes >= 0 (point.h). What it guards: a
  * point the search could not settle must not be filled from the trial state
  * where it stopped ("no made-up numbers"): e.g. a reducer fed 0.01 bar
  * above p3 = 0 (inoperable: nothing to drive it), or the bench form (Q1,
@@ -1125,7 +1460,11 @@ static void test_efficiency_and_flows_physical_at_every_status(void **state)
     cs[6].p2 = 2500 * CB_BAR;
     for (size_t i = 0; i < sizeof cs / sizeof *cs; i++) {
         const cb_point p = solve(&cs[i]);
-        if (!(p.efficiency >= 0.0 && p.efficiency <= 1.0 && p.q1 >= 0.0 && p.q2 >= 0.0)) {
+        const int solved = p.status == CB_POINT_OK || p.status == CB_POINT_COUNTERPRODUCTIVE ||
+                           p.status == CB_POINT_CAVITATING;
+        const double eta_max = solved ? p.efficiency_ideal : 0.0;
+        if (!(p.efficiency >= 0.0 && p.efficiency <= eta_max && p.efficiency_total >= 0.0 &&
+              p.efficiency_total <= 1.0 && p.q1 >= 0.0 && p.q2 >= 0.0)) {
             char buf[400];
             describe(&p, buf, sizeof buf);
             fail_msg("efficiency %g, Q1 %g, Q2 %g L/min at %s", p.efficiency, p.q1 / CB_LPM,
@@ -1278,6 +1617,14 @@ int main(void)
         cmocka_unit_test(test_lossless_reducer_is_the_ideal_transformer_backwards),
         cmocka_unit_test(test_power_balance_closes_over_the_booster_map),
         cmocka_unit_test(test_power_balance_closes_over_the_reducer_map),
+        cmocka_unit_test(test_booster_and_reducer_at_mirrored_points),
+        cmocka_unit_test(test_leakage_sees_the_viscosity_of_the_point),
+        cmocka_unit_test(test_mass_is_conserved_over_the_ports_with_compressibility),
+        cmocka_unit_test(test_adiabatic_heating_carries_off_the_losses),
+        cmocka_unit_test(test_lossless_machine_does_not_heat_the_oil),
+        cmocka_unit_test(test_heat_to_ambient_leaves_the_oil_cooler),
+        cmocka_unit_test(test_thermal_coupling_thins_the_oil_at_a_hot_point),
+        cmocka_unit_test(test_thermal_coupling_out_of_the_fluid_range_is_not_converged),
         cmocka_unit_test(test_more_friction_lowers_pressure_ratio_and_efficiency),
         cmocka_unit_test(test_higher_p3_raises_min_chamber_pressure_by_dp3),
         cmocka_unit_test(test_more_leakage_lowers_delivered_flow),
