@@ -17,11 +17,8 @@
 
 static const char map_help[] =
     "usage: camboost map [-d FILE] [--p1 FROM:TO:N] [--q1 FROM:TO:N] [--p3 BAR] [--temp C]\n"
-    "                    [--thermal] [-o DIR] [--threads N] [--step DEG] [--range NAME=MIN:MAX]...
-"
-    "                    [--hdf5] [--no-plots] [--quiet] [--json]
-
-"
+    "                    [--thermal] [-o DIR] [--threads N] [--step DEG] [--range NAME=MIN:MAX]...\n"
+    "                    [--hdf5] [--no-plots] [--quiet] [--json]\n\n"
     "Solve the booster over a grid of inlet pressure p1 and inlet flow Q1 (paper\n"
     "§4.1-4.2, figs. 13-16) and write, in DIR:\n"
     "  map.csv              one row per point: status, p2, Q2, Q3, speed, ratios,\n"
