@@ -3,6 +3,7 @@
 #include "camboost/camboost.h"
 #include "forces_impl.h"
 #include "model_impl.h"
+#include "valve_timing.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -139,36 +140,20 @@ static void find_dead_centres(cb_model *m)
 }
 
 /* Valve interface of one chamber at lobe phase psi: which port, and the
- * overlap of the block orifice (radius r) with that port's slot. Each track
- * has 2 N_L slots separated by lands centred on the dead centres; a land is
- * the orifice diameter plus `land_overlap` wide, so with zero overlap the
+ * open area with its perimeter, from the valve-plate timing shared with the
+ * dynamic model (valve_timing.h). With the default timing each track has
+ * 2 N_L slots separated by lands centred on the dead centres; a land is the
+ * orifice diameter plus `land_overlap` wide, so with zero overlap the
  * orifice starts to uncover the next port exactly at the dead centre. */
 static void valve_at(const cb_model *m, int chamber, double psi, int *port,
                      double *area, double *perimeter)
 {
-    const cb_design *d = &m->d;
     const double period = m->t->period;
-    const double radius = chamber == CB_HEAD ? d->head_track_radius : d->foot_track_radius;
-    const double r = 0.5 * (chamber == CB_HEAD ? d->head_orifice_diameter : d->foot_orifice_diameter);
     const double out_span = wrap(m->psi_odc - m->psi_idc, period);
-    const double u0 = wrap(psi + d->timing_advance - m->psi_idc, period);
-    double u, span;
-    int outward = u0 < out_span;
-    if (outward) {
-        u = u0;
-        span = out_span;
-    } else {
-        u = u0 - out_span;
-        span = period - out_span;
-    }
-    if (chamber == CB_HEAD)
-        *port = outward ? 1 : 3;
-    else
-        *port = outward ? 3 : 2;
-    const double land = 2.0 * r + radius * d->land_overlap;
-    const double straight = fmax(0.0, radius * span - land - 2.0 * r);
-    const double x = radius * (u - 0.5 * span);
-    *area = cb_slot_overlap(r, r, straight, x, perimeter);
+    const double u0 = wrap(psi + m->d.timing_advance - m->psi_idc, period);
+    const int outward = u0 < out_span;
+    cb_valve_geometry(&m->d, period, out_span, chamber, outward ? 0 : 1,
+                      outward ? u0 : u0 - out_span, port, area, perimeter);
 }
 
 static cb_status setup_valves(cb_model *m)
@@ -185,17 +170,14 @@ static cb_status setup_valves(cb_model *m)
         const double r = 0.5 * (c == CB_HEAD ? d->head_orifice_diameter : d->foot_orifice_diameter);
         m->drill_area[c] = M_PI * r * r;
         m->area_full[c] = M_PI * r * r + d->notch_area;
-        /* the notch as a square-ish groove: perimeter 4 sqrt(A) */
-        const double notch_perimeter = 4.0 * sqrt(d->notch_area);
         for (int k = 0; k < n; k++) {
-            double a, per;
-            valve_at(m, c, k * m->t->dpsi, &m->port[c][k], &a, &per);
-            const double area = a + d->notch_area;
+            double area, per;
+            valve_at(m, c, k * m->t->dpsi, &m->port[c][k], &area, &per);
             m->area[c][k] = area;
-            m->dh[c][k] = cb_hydraulic_diameter(area, per + notch_perimeter);
+            m->dh[c][k] = cb_hydraulic_diameter(area, per);
             /* eq. 8: xi(theta) rises as the opening closes */
             m->xi[c][k] = d->xi_interface *
-                          (1.0 + d->xi_interface_closing * (1.0 - area / m->area_full[c]));
+                          (1.0 + d->xi_interface_closing * fmax(0.0, 1.0 - area / m->area_full[c]));
         }
     }
     return CB_OK;

@@ -270,7 +270,9 @@ static cb_status run_create(sim_run *r, sim_model *sm, double omega, cb_error *e
         for (int e = 0; e < 2; e++) {
             const sim_valve *v = &sm->valve[c][e];
             for (int k = 0; k + 1 < SIM_VALVE_NODES && ne < 4 * SIM_VALVE_EDGES; k++)
-                if ((v->area[k] > 0.0) != (v->area[k + 1] > 0.0))
+                if (v->port[k] != v->port[k + 1] && k + 2 < SIM_VALVE_NODES)
+                    edge[ne++] = e * sm->out_span + v->span * (k + 1) / (SIM_VALVE_NODES - 1);
+                else if ((v->area[k] > 0.0) != (v->area[k + 1] > 0.0))
                     edge[ne++] = e * sm->out_span + v->span * (v->area[k] > 0.0 ? k : k + 1) /
                                                      (SIM_VALVE_NODES - 1);
         }
@@ -871,15 +873,32 @@ static int finite_results(const cb_simulate_result *r)
     return 1;
 }
 
-cb_status cb_simulate_run(const cb_model *m, const cb_simulate_settings *s,
-                          cb_simulate_result *r, cb_error *err)
+/* The valve timing keys at their dead-centre defaults, with a passage open
+ * at every angle (a quasi-static model can solve it)? Otherwise set them so
+ * and return 0. */
+static int valve_timing_default(cb_design *d)
 {
-    memset(r, 0, sizeof *r);
-    cb_status st = cb_simulate_settings_check(m, s, err);
-    if (st != CB_OK)
-        return st;
+    double *edge[8] = {&d->valve_p1_head_open, &d->valve_p1_head_close, &d->valve_p3_head_open,
+                       &d->valve_p3_head_close, &d->valve_p3_foot_open, &d->valve_p3_foot_close,
+                       &d->valve_p2_foot_open, &d->valve_p2_foot_close};
+    int plain = d->land_overlap == 0.0 && d->notch_area >= 0.5 * CB_MM2 && d->notch_length == 0.0;
+    for (int k = 0; k < 8; k++) {
+        plain = plain && *edge[k] == 0.0;
+        *edge[k] = 0.0;
+    }
+    d->land_overlap = 0.0;
+    d->notch_area = fmax(d->notch_area, 0.5 * CB_MM2);
+    d->notch_length = 0.0;
+    return plain;
+}
 
-    /* the quasi-static point it starts from */
+/* The quasi-static point of the settings' conditions on model m, and the
+ * mean of the rotor's excess energy over its torque record (for the start
+ * speed). */
+static cb_status quasi_static_start(const cb_model *m, const cb_simulate_settings *s,
+                                    cb_point *start, double *e_mean, cb_error *err)
+{
+    cb_status st;
     cb_conditions c;
     cb_conditions_default(&c);
     c.form = s->form == CB_SIMULATE_Q1_P2 ? CB_FORM_Q1_P2 : CB_FORM_P1_Q1;
@@ -893,25 +912,58 @@ cb_status cb_simulate_run(const cb_model *m, const cb_simulate_settings *s,
     st = cb_point_angles_create(m, &ang, err);
     if (st != CB_OK)
         return st;
-    st = cb_point_solve(m, &c, &r->start, &ang, err);
+    st = cb_point_solve(m, &c, start, &ang, err);
     /* the speed at angle 0 on the quasi-static torque record: the rotor
      * trades (T - mean T) against kinetic energy, so with E(theta) the
      * integral of that excess from 0, 1/2 J w(0)^2 = 1/2 J w0^2 - mean E
      * puts the start on the cycle's mean speed */
-    double e_mean = 0.0;
+    *e_mean = 0.0;
     if (st == CB_OK && ang.steps > 0) {
         double tmean = 0.0, e = 0.0;
         for (int j = 0; j < ang.steps; j++)
             tmean += ang.torque_total[j] / ang.steps;
         const double dth = 2.0 * M_PI / ang.steps;
         for (int j = 0; j < ang.steps; j++) {
-            e_mean += e / ang.steps;
+            *e_mean += e / ang.steps;
             e += (ang.torque_total[j] - tmean) * dth;
         }
     }
     cb_point_angles_free(&ang);
+    return st;
+}
+
+cb_status cb_simulate_run(const cb_model *m, const cb_simulate_settings *s,
+                          cb_simulate_result *r, cb_error *err)
+{
+    memset(r, 0, sizeof *r);
+    cb_status st = cb_simulate_settings_check(m, s, err);
     if (st != CB_OK)
         return st;
+
+    /* the quasi-static point it starts from: the design's own, or, where
+     * its timing traps a chamber (a hydraulic lock for the incompressible
+     * quasi-static model), that of the design with the ports switching at
+     * the dead centres and the reference notch */
+    double e_mean = 0.0;
+    st = quasi_static_start(m, s, &r->start, &e_mean, err);
+    if (st != CB_OK)
+        return st;
+    if (r->start.status == CB_POINT_INOPERABLE || r->start.status == CB_POINT_NOT_CONVERGED) {
+        cb_design d = *cb_model_design(m);
+        if (!valve_timing_default(&d)) {
+            cb_model *m0 = NULL;
+            cb_point p0;
+            double e0 = 0.0;
+            if (cb_model_create(&d, m->t->dpsi, &m0, NULL) == CB_OK &&
+                quasi_static_start(m0, s, &p0, &e0, NULL) == CB_OK &&
+                p0.status != CB_POINT_INOPERABLE && p0.status != CB_POINT_NOT_CONVERGED) {
+                r->start = p0;
+                e_mean = e0;
+                r->start_dead_centre_timing = 1;
+            }
+            cb_model_free(m0);
+        }
+    }
     if (r->start.status == CB_POINT_INOPERABLE || r->start.status == CB_POINT_NOT_CONVERGED)
         return cb_error_set(err, CB_ERR_NOT_CONVERGED,
                             "simulate: the quasi-static point to start from is %s: %s",

@@ -28,9 +28,12 @@ enum {
 };
 
 /* Valve opening over one stroke span of one chamber: port and tabulated
- * area, hydraulic diameter and loss coefficient at u = k span / (N - 1). */
+ * area, hydraulic diameter and loss coefficient at u = k span / (N - 1)
+ * (the port can change within a span when the timing keys move a switch
+ * off the dead centre: between two nodes of different ports the earlier
+ * node's values hold up to the later node). */
 typedef struct sim_valve {
-    int port;
+    int port[SIM_VALVE_NODES];
     double span;
     double area[SIM_VALVE_NODES], dh[SIM_VALVE_NODES], xi[SIM_VALVE_NODES];
 } sim_valve;

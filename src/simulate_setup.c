@@ -10,6 +10,7 @@
 #include "camboost/leakage.h"
 #include "camboost/units.h"
 #include "simulate_impl.h"
+#include "valve_timing.h"
 
 static double wrap(double x, double period)
 {
@@ -17,30 +18,23 @@ static double wrap(double x, double period)
     return r < 0.0 ? r + period : r;
 }
 
-/* The opening of one chamber over one stroke span: the block orifice
- * (radius r) sliding over a slot that spans `span` of lobe phase less a
- * land at each end, as the quasi-static model lays out the valve plate
- * (lands as wide as the orifice plus land_overlap, centred on the dead
- * centres shifted by the timing advance), plus the relief-notch area. */
-static void fill_valve(sim_valve *v, const cb_design *d, int chamber,
-                       double span, int port)
+/* The opening of one chamber over one stroke span (0 outward, 1 inward):
+ * the valve-plate timing the quasi-static model uses (valve_timing.h),
+ * tabulated. */
+static void fill_valve(sim_valve *v, const cb_model *m, int chamber, int stroke, double span,
+                       double out_span)
 {
-    const double radius = chamber == CB_HEAD ? d->head_track_radius : d->foot_track_radius;
+    const cb_design *d = &m->d;
     const double r = 0.5 * (chamber == CB_HEAD ? d->head_orifice_diameter : d->foot_orifice_diameter);
-    const double land = 2.0 * r + radius * d->land_overlap;
-    const double straight = fmax(0.0, radius * span - land - 2.0 * r);
     const double full = M_PI * r * r + d->notch_area;
-    const double notch_perimeter = 4.0 * sqrt(d->notch_area);
-    v->port = port;
     v->span = span;
     for (int k = 0; k < SIM_VALVE_NODES; k++) {
         const double u = span * k / (SIM_VALVE_NODES - 1);
-        const double x = radius * (u - 0.5 * span);
-        double per = 0.0;
-        const double a = cb_slot_overlap(r, r, straight, x, &per) + d->notch_area;
+        double a, per;
+        cb_valve_geometry(d, m->t->period, out_span, chamber, stroke, u, &v->port[k], &a, &per);
         v->area[k] = a;
-        v->dh[k] = cb_hydraulic_diameter(a, per + notch_perimeter);
-        v->xi[k] = d->xi_interface * (1.0 + d->xi_interface_closing * (1.0 - a / full));
+        v->dh[k] = cb_hydraulic_diameter(a, per);
+        v->xi[k] = d->xi_interface * (1.0 + d->xi_interface_closing * fmax(0.0, 1.0 - a / full));
     }
 }
 
@@ -61,8 +55,10 @@ void sim_valve_at(const sim_model *sm, int c, double psi, int *port,
         k = SIM_VALVE_NODES - 2;
     if (k < 0)
         k = 0;
-    const double f = x - k;
-    *port = v->port;
+    double f = x - k;
+    if (v->port[k + 1] != v->port[k])
+        f = 0.0; /* a switch at node k + 1 */
+    *port = v->port[k];
     *area = v->area[k] + f * (v->area[k + 1] - v->area[k]);
     *dh = v->dh[k] + f * (v->dh[k + 1] - v->dh[k]);
     *xi = v->xi[k] + f * (v->xi[k + 1] - v->xi[k]);
@@ -118,10 +114,10 @@ cb_status sim_setup(sim_model *sm, const cb_model *m,
     sm->psi0 = wrap(m->psi_idc - d->timing_advance, sm->period);
     sm->out_span = wrap(m->psi_odc - m->psi_idc, sm->period);
     const double in_span = sm->period - sm->out_span;
-    fill_valve(&sm->valve[CB_HEAD][0], d, CB_HEAD, sm->out_span, 1);
-    fill_valve(&sm->valve[CB_HEAD][1], d, CB_HEAD, in_span, 3);
-    fill_valve(&sm->valve[CB_FOOT][0], d, CB_FOOT, sm->out_span, 3);
-    fill_valve(&sm->valve[CB_FOOT][1], d, CB_FOOT, in_span, 2);
+    for (int c = 0; c < 2; c++) {
+        fill_valve(&sm->valve[c][0], m, c, 0, sm->out_span, sm->out_span);
+        fill_valve(&sm->valve[c][1], m, c, 1, in_span, sm->out_span);
+    }
 
     sm->area[CB_HEAD] = t->area_annulus;
     sm->area[CB_FOOT] = t->area_foot;

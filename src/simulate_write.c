@@ -97,6 +97,8 @@ static const cb_field simulate_fields[] = {
     E(compression_lines, "compression_lines", "the same over the line volumes (their stored energy's change)"),
     E(kinetic, "kinetic", "change of the rotor's and pistons' kinetic energy"),
     E(residual, "residual", "in - out - losses - stored"),
+    B(start_dead_centre_timing, "start_dead_centre_timing",
+      "the design's timing traps a chamber (a lock for the quasi-static model): the start is the point of the design with the ports switching at the dead centres"),
     {.name = "quasi_static", .unit = "", .type = CB_FIELD_OBJECT, .sub = &cb_point_fields,
      .offset = offsetof(SR, start), .flags = CB_FIELD_NO_CSV | CB_FIELD_NO_TEXT,
      .description = "the quasi-static point of the same conditions it started from (camboost point)"},

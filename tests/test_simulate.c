@@ -7,6 +7,11 @@
  *  - a trapped chamber (lands wider than the orifice, no notch) compressed
  *    or expanded by its piston alone follows the bulk-modulus law of the
  *    oil, (K0 + m p) V^m = const for K = K0 + m p;
+ *  - the valve timing keys: at their defaults the reference results are
+ *    today's; the edge keys and land_overlap_deg describe one valve plate;
+ *    a P2 slot that opens after the dead centre precompresses the foot
+ *    chamber by the bulk-modulus law; precompression and a V notch lower
+ *    the P2 port flow ripple;
  *  - the lossless machine with very stiff oil is the ideal transformer
  *    (p2 = p3 + r (p1 - p3), Q2 = Q1 / r) and delivers without kinematic
  *    ripple;
@@ -212,6 +217,147 @@ static void test_trapped_chamber_follows_the_bulk_modulus_law(void **state)
     assert_true(runs >= 2 * 2 * 3 * 4 - 4);
     assert_true(swing > 10.0 * CB_BAR);
     cb_simulate_free(&r);
+    cb_model_free(m);
+}
+
+/* ---- valve timing keys -------------------------------------------------- */
+
+static void test_default_timing_keeps_the_reference_results(void **state)
+{
+    (void)state;
+    /* recorded on the reference before the timing keys existed (the port
+     * geometry was then written twice, in model.c and simulate_setup.c):
+     * the quasi-static point is computed from the same tables bit for bit;
+     * the periodic state within its settling tolerance */
+    cb_simulate_settings s;
+    cb_simulate_settings_default(&s);
+    cb_simulate_result r;
+    run(ref_model, &s, &r);
+    assert_int_equal(r.start_dead_centre_timing, 0);
+    assert_near(r.start.p1 / CB_BAR, 232.3996277, 1e-6, "quasi-static p1");
+    assert_near(r.start.q2 / CB_LPM, 5.641521992, 1e-8, "quasi-static Q2");
+    assert_near(r.p1 / CB_BAR, 232.9112932, 0.05, "p1");
+    assert_near(r.q2 / CB_LPM, 5.641725588, 1e-3, "Q2");
+    assert_near(r.q2_port_ripple_pct, 58.83, 0.5, "P2 port ripple");
+    assert_near(r.max_chamber_pressure / CB_BAR, 551.56, 0.1, "max chamber pressure");
+    cb_simulate_free(&r);
+}
+
+static void test_edge_keys_describe_the_land_overlap(void **state)
+{
+    (void)state;
+    /* lands 2 deg wider than the orifice, said once by land_overlap_deg and
+     * once edge by edge (every slot opens 1 deg late and closes 1 deg
+     * early): one valve plate, so one port table and one periodic state */
+    cb_model *a = model_from("[distributor]\nland_overlap_deg = 2\nnotch_area_mm2 = 0\n");
+    cb_model *b = model_from("[distributor]\nnotch_area_mm2 = 0\n"
+                             "p1_head_open_deg = 1\np1_head_close_deg = -1\n"
+                             "p3_head_open_deg = 1\np3_head_close_deg = -1\n"
+                             "p3_foot_open_deg = 1\np3_foot_close_deg = -1\n"
+                             "p2_foot_open_deg = 1\np2_foot_close_deg = -1\n");
+    int trapped = 0;
+    for (int c = 0; c < 2; c++)
+        for (int k = 0; k < a->steps; k++) {
+            assert_int_equal(a->port[c][k], b->port[c][k]);
+            assert_near(b->area[c][k], a->area[c][k], 1e-12 * CB_MM2, "open area");
+            trapped += a->area[c][k] == 0.0;
+        }
+    assert_true(trapped >= 4); /* 2 deg closed around each dead centre */
+    cb_simulate_settings s;
+    cb_simulate_settings_default(&s);
+    s.losses = 0;
+    cb_simulate_result ra, rb;
+    run(a, &s, &ra);
+    run(b, &s, &rb);
+    assert_near(rb.p1, ra.p1, 1e-6 * ra.p1, "p1");
+    assert_near(rb.max_chamber_pressure, ra.max_chamber_pressure, 1e-5 * ra.max_chamber_pressure,
+                "overshoot");
+    cb_simulate_free(&ra);
+    cb_simulate_free(&rb);
+    cb_model_free(a);
+    cb_model_free(b);
+}
+
+static void test_delayed_p2_opening_precompresses_the_foot_chamber(void **state)
+{
+    (void)state;
+    /* P2 opens 4 deg after the outer dead centre, no constant notch: the
+     * foot chamber, closed to P3 at the dead centre, is squeezed by its
+     * piston for 4 deg before it meets p2. */
+    cb_model *m = model_from("[distributor]\nnotch_area_mm2 = 0\np2_foot_open_deg = 4\n");
+    cb_simulate_settings s;
+    cb_simulate_settings_default(&s);
+    s.losses = 0; /* no ring leakage out of the closed chamber */
+    s.samples = 7200;
+    cb_simulate_result r;
+    run(m, &s, &r);
+    cb_fluid fl;
+    assert_int_equal(cb_fluid_from_design(&fl, cb_model_design(m), NULL), CB_OK);
+    int runs = 0;
+    double swing = 0.0;
+    check_trapped(&r, r.p_foot, r.v_foot, r.port_foot, fl.p.bulk_modulus0_pa, fl.p.bulk_modulus_slope,
+                  &runs, &swing);
+    /* once per foot chamber and lobe, and a compression (the pressure at
+     * the end of each trapped phase above the one at its start) */
+    assert_true(runs >= 3 * 4 - 1);
+    assert_true(swing > 5.0 * CB_BAR);
+    int rising = 0;
+    const int np = r.pistons;
+    for (int k = 1; k < r.samples; k++)
+        for (int i = 0; i < np; i++)
+            if (r.port_foot[k * np + i] == 2 && r.port_foot[(k - 1) * np + i] == 0)
+                rising += r.p_foot[(k - 1) * np + i] > s.p3 + 0.5 * swing;
+    assert_true(rising >= 3 * 4 - 1);
+    cb_simulate_free(&r);
+    cb_model_free(m);
+}
+
+static double port_ripple(const char *ini, int *dead_centre_start)
+{
+    cb_model *m = model_from(ini);
+    cb_simulate_settings s;
+    cb_simulate_settings_default(&s);
+    cb_simulate_result r;
+    run(m, &s, &r);
+    const double x = r.q2_port_ripple_pct;
+    *dead_centre_start = r.start_dead_centre_timing;
+    cb_simulate_free(&r);
+    cb_model_free(m);
+    return x;
+}
+
+static void test_precompression_and_a_v_notch_calm_the_p2_port(void **state)
+{
+    (void)state;
+    /* the designer's remedies for the flow reversal at each P2 opening
+     * (a foot chamber at p3 meeting p2): precompress before the port opens,
+     * then open it through a V notch whose passage grows with the
+     * overlap. Each lowers the peak-to-peak P2 port flow (measured 58.8 %,
+     * 46.3 %, 34.5 %). */
+    int dc[3];
+    const double plain = port_ripple("[distributor]\n", &dc[0]);
+    const double pre = port_ripple("[distributor]\nnotch_area_mm2 = 0\np2_foot_open_deg = 4\n", &dc[1]);
+    const double notch = port_ripple("[distributor]\nnotch_area_mm2 = 0\np2_foot_open_deg = 4\n"
+                                     "notch_length_deg = 4\nnotch_shape = v\n", &dc[2]);
+    /* a trapped chamber locks the (incompressible) quasi-static model: that
+     * run starts from the point of the dead-centre timing */
+    assert_int_equal(dc[0], 0);
+    assert_int_equal(dc[1], 1);
+    assert_true(pre < plain - 5.0);
+    assert_true(notch < pre - 5.0);
+    /* the V notch's passage grows with the reach: it opens where the
+     * notch tip meets the orifice, 4 deg before the slot itself */
+    cb_model *m = model_from("[distributor]\nnotch_area_mm2 = 0\np2_foot_open_deg = 4\n"
+                             "notch_length_deg = 4\n");
+    double prev = 0.0;
+    const int k_odc = (int)lround(0.5 * m->t->period / m->t->dpsi);
+    for (int k = k_odc + 1; k <= k_odc + 4; k++) {
+        assert_int_equal(m->port[CB_FOOT][k], 2);
+        assert_true(m->area[CB_FOOT][k] > prev);
+        prev = m->area[CB_FOOT][k];
+    }
+    const double r_o = 0.5 * cb_model_design(m)->foot_orifice_diameter;
+    assert_true(prev < 0.1 * M_PI * r_o * r_o); /* a notch, not the orifice */
     cb_model_free(m);
 }
 
@@ -479,6 +625,10 @@ int main(void)
         cmocka_unit_test(test_line_laminar_orifice_is_a_first_order_lag),
         cmocka_unit_test(test_line_turbulent_orifice_settles_at_eq7_pressure),
         cmocka_unit_test(test_trapped_chamber_follows_the_bulk_modulus_law),
+        cmocka_unit_test(test_default_timing_keeps_the_reference_results),
+        cmocka_unit_test(test_edge_keys_describe_the_land_overlap),
+        cmocka_unit_test(test_delayed_p2_opening_precompresses_the_foot_chamber),
+        cmocka_unit_test(test_precompression_and_a_v_notch_calm_the_p2_port),
         cmocka_unit_test(test_lossless_stiff_machine_is_the_ideal_transformer),
         cmocka_unit_test(test_cycle_averages_agree_with_the_quasi_static_point),
         cmocka_unit_test(test_five_piston_variant_agrees_with_the_quasi_static_point),

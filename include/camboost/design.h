@@ -28,6 +28,12 @@ typedef enum cb_cam_law_id {
     CB_CAM_TABLE = 2        /* tabulated rho(theta), periodic spline */
 } cb_cam_law_id;
 
+/* Shape of the relief notches at the slots' opening edges. */
+typedef enum cb_notch_shape {
+    CB_NOTCH_V = 0, /* triangular groove: width and depth grow from the tip */
+    CB_NOTCH_U = 1  /* constant section: width x depth */
+} cb_notch_shape;
+
 /* One hydraulic port's channel network (paper fig. 6, xi1..xi3). */
 typedef struct cb_port_network {
     double port_diameter;     /* m, port bore at the housing (xi1 reference) */
@@ -111,7 +117,17 @@ typedef struct cb_design {
     double timing_advance;        /* rad: ports switch this much before the dead centre */
     double xi_interface;          /* xi at the valving interface, fully open */
     double xi_interface_closing;  /* rise of xi(theta) as the opening closes */
-    double notch_area;            /* m2, relief notch area at port ends */
+    double notch_area;            /* m2, passage open at every angle */
+    /* valve timing (docs/model.md §5): lobe phase of the orifice centre
+     * where each slot starts to open (from the dead centre starting the
+     * stroke) and has closed (from the dead centre ending it), rad */
+    double valve_p1_head_open, valve_p1_head_close;
+    double valve_p3_head_open, valve_p3_head_close;
+    double valve_p3_foot_open, valve_p3_foot_close;
+    double valve_p2_foot_open, valve_p2_foot_close;
+    int notch_shape;              /* cb_notch_shape */
+    double notch_length;          /* rad into the land before each slot (0: none) */
+    double notch_width, notch_depth; /* m, at the slot end */
     double xi_drilling;           /* block drilling (cross-bore + elbow) */
     double critical_reynolds;     /* laminar/turbulent transition of orifices */
     cb_port_network port[3];      /* P1, P2, P3 */

@@ -11,9 +11,11 @@
  *             (camboost/fluid.h), falling to zero below the cavitation
  *             pressure (the chamber then holds vapour/air instead of
  *             pulling the oil below it);
- *   valve     the port the quasi-static model assigns at each angle and its
- *             open area (block orifice over the valve slot, plus the relief
- *             notch area of the design); no open area = a trapped chamber;
+ *   valve     the valve-plate timing of the design (the [distributor] slot
+ *             edge keys, lands, relief notch; the same geometry as the
+ *             quasi-static port table): the port at each angle and its open
+ *             area; no open area = a trapped chamber, precompressed or
+ *             decompressed by its piston;
  *             flow through the valve and the block drilling in series by the
  *             orifice law with laminar-turbulent transition
  *             (cb_orifice_flow), from the channel pressure: the port
@@ -214,6 +216,11 @@ typedef struct cb_simulate_result {
     double p2_held;       /* Pa, the held P2 (pressure load) */
     double inertia;       /* kg m2, used */
     cb_point start;       /* the quasi-static point it started from */
+    int start_dead_centre_timing; /* 1: the design's timing traps a chamber,
+                             which locks the (incompressible) quasi-static
+                             model; it started from the point of the design
+                             with the ports switching at the dead centres
+                             and the reference notch instead */
     /* time series over the recorded revolution, `samples` points from
      * angle 0 (included) to 2 pi (excluded); per piston arrays are
      * [sample * pistons + piston] */
