@@ -93,6 +93,7 @@ const cb_field_table *const *cb_field_tables(size_t *n)
         &cb_diff_param_fields, &cb_diff_design_fields, &cb_diff_map_fields, &cb_diff_summary_fields,
         &cb_simulate_fields, &cb_simulate_sample_fields, &cb_simulate_chamber_fields,
         &cb_simulate_harmonic_fields,
+        &cb_precompression_fields,
     };
     if (n)
         *n = sizeof tables / sizeof tables[0];

@@ -361,6 +361,66 @@ static void test_precompression_and_a_v_notch_calm_the_p2_port(void **state)
     cb_model_free(m);
 }
 
+/* ---- precompression study ------------------------------------------------ */
+
+static void test_precompression_study_trades_ripple_for_overshoot(void **state)
+{
+    (void)state;
+    cb_precompression_settings ps;
+    cb_precompression_settings_default(&ps);
+    assert_true(ps.ncases >= 6);
+    assert_int_equal(cb_precompression_sweep(&ps, "p2_foot_open_deg", "0,3,6", "notch_area_mm2=0", NULL),
+                     CB_OK);
+    assert_int_equal(ps.ncases, 3);
+    cb_design d;
+    cb_design_reference(&d);
+    cb_precompression_result r;
+    cb_error err;
+    assert_int_equal(cb_precompression_run(&d, &ps, &r, &err), CB_OK);
+    assert_int_equal(r.n, 3);
+    for (int k = 0; k < 3; k++)
+        assert_int_equal(r.rows[k].status, CB_PRECOMPRESSION_OK);
+    /* the later P2 opens, the higher the foot chamber is squeezed before
+     * it (the overshoot above p2 grows) and the smaller the backflow into
+     * the chamber at the opening (the port-flow ripple falls) */
+    assert_true(r.rows[1].max_chamber_pressure > r.rows[0].max_chamber_pressure + 3.0 * CB_BAR);
+    assert_true(r.rows[2].max_chamber_pressure > r.rows[1].max_chamber_pressure + 3.0 * CB_BAR);
+    assert_true(r.rows[1].q2_port_ripple_pct < r.rows[0].q2_port_ripple_pct);
+    assert_true(r.rows[2].q2_port_ripple_pct < r.rows[1].q2_port_ripple_pct - 5.0);
+    /* the overshoot is the foot chamber's: above p2 (550 bar) */
+    assert_true(r.rows[2].max_chamber_pressure > ps.sim.p2);
+    char dir[] = "/tmp/camboost-precompression-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    cb_write_options wo;
+    cb_write_options_default(&wo);
+    wo.plots = 0;
+    assert_int_equal(cb_precompression_write(&r, dir, &wo, NULL, &err), CB_OK);
+    char path[256];
+    snprintf(path, sizeof path, "%s/precompression.csv", dir);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    int lines = 0;
+    char line[2048];
+    while (fgets(line, sizeof line, f))
+        lines++;
+    fclose(f);
+    assert_int_equal(lines, 1 + 3);
+    remove(path);
+    rmdir(dir);
+    cb_precompression_free(&r);
+
+    /* a key the table does not know fails the study before any run, naming
+     * the case */
+    cb_precompression_settings_default(&ps);
+    snprintf(ps.cases[1], sizeof ps.cases[1], "p2_foot_opens_deg=4");
+    assert_int_equal(cb_precompression_run(&d, &ps, &r, &err), CB_ERR_UNKNOWN_KEY);
+    assert_non_null(strstr(err.message, "case 2"));
+    assert_null(r.rows);
+    snprintf(ps.cases[1], sizeof ps.cases[1], "p2_foot_open_deg=40");
+    assert_int_equal(cb_precompression_run(&d, &ps, &r, &err), CB_ERR_RANGE);
+    assert_string_equal(err.param, "distributor.p2_foot_open_deg");
+}
+
 /* ---- lossless limit ----------------------------------------------------- */
 
 static void test_lossless_stiff_machine_is_the_ideal_transformer(void **state)
@@ -629,6 +689,7 @@ int main(void)
         cmocka_unit_test(test_edge_keys_describe_the_land_overlap),
         cmocka_unit_test(test_delayed_p2_opening_precompresses_the_foot_chamber),
         cmocka_unit_test(test_precompression_and_a_v_notch_calm_the_p2_port),
+        cmocka_unit_test(test_precompression_study_trades_ripple_for_overshoot),
         cmocka_unit_test(test_lossless_stiff_machine_is_the_ideal_transformer),
         cmocka_unit_test(test_cycle_averages_agree_with_the_quasi_static_point),
         cmocka_unit_test(test_five_piston_variant_agrees_with_the_quasi_static_point),

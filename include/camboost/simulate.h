@@ -266,6 +266,76 @@ cb_status cb_simulate_write(const cb_simulate_result *r, const char *dir,
                             const cb_write_options *o, cb_write_report *rep,
                             cb_error *err);
 
+/* ---- precompression study (docs/model.md §13.11) -------------------------
+ * The same operating point run on a list of valve timings: each case a set
+ * of design-key assignments on top of the design, "key=value" separated by
+ * spaces ("notch_area_mm2=0 p2_foot_open_deg=4"; a key without a section
+ * is a [distributor] key, else "section.key"). "" is the design as given.
+ * For each: the P2 port-flow ripple, the line-pressure ripple, the
+ * overshoot (max chamber pressure) and the lowest chamber pressure. */
+#define CB_PRECOMPRESSION_MAX_CASES 32
+#define CB_PRECOMPRESSION_CASE_MAX 200
+
+typedef struct cb_precompression_settings {
+    cb_simulate_settings sim; /* the operating point and model settings */
+    double step;              /* rad, quasi-static tables (1 deg) */
+    int ncases;
+    char cases[CB_PRECOMPRESSION_MAX_CASES][CB_PRECOMPRESSION_CASE_MAX];
+} cb_precompression_settings;
+
+/* The simulate defaults (Q1 20 L/min, p2 550 bar) and the built-in cases
+ * on the design's timing: the design; no constant notch; P2 opening 2, 4,
+ * 6 deg after the outer dead centre (foot precompression); 4 deg with a
+ * 4 deg V notch; the same with the P3 opening of the foot 4 deg after the
+ * inner dead centre (decompression too); lands 2 deg wider. */
+void cb_precompression_settings_default(cb_precompression_settings *s);
+
+/* Replace the cases by one key swept over comma-separated values
+ * ("p2_foot_open_deg", "0,2,4,6"), each on top of `base` (assignments as
+ * in a case, may be NULL). CB_ERR_RANGE for more than
+ * CB_PRECOMPRESSION_MAX_CASES values or a case longer than its room. */
+cb_status cb_precompression_sweep(cb_precompression_settings *s, const char *key,
+                                  const char *values, const char *base, cb_error *err);
+
+typedef enum cb_precompression_status {
+    CB_PRECOMPRESSION_OK = 0,
+    CB_PRECOMPRESSION_FAILED = 1 /* the dynamic model did not run: reason */
+} cb_precompression_status;
+
+typedef struct cb_precompression_row {
+    int index;            /* 1.. */
+    char label[CB_PRECOMPRESSION_CASE_MAX]; /* the case ("design" for "") */
+    int status;           /* cb_precompression_status */
+    char reason[256];
+    int settled, stable, start_dead_centre_timing;
+    double p1, q2, speed_rpm, efficiency; /* Pa, m3/s, rpm, - */
+    double q2_port_ripple_pct, q2_line_ripple_pct;
+    double p2_ripple;     /* Pa peak to peak */
+    double max_chamber_pressure, min_chamber_pressure; /* Pa */
+    double floquet_multiplier;
+} cb_precompression_row;
+
+typedef struct cb_precompression_result {
+    int n;
+    cb_precompression_row *rows;
+    cb_simulate_settings sim; /* the settings used */
+} cb_precompression_result;
+
+/* Run every case. A case naming an unknown key or a value out of range, or
+ * giving an invalid design, fails the study before any run (the error
+ * names the case); a case whose simulation fails is a FAILED row with its
+ * reason. The caller frees r with cb_precompression_free. */
+cb_status cb_precompression_run(const cb_design *d, const cb_precompression_settings *s,
+                                cb_precompression_result *r, cb_error *err);
+void cb_precompression_free(cb_precompression_result *r);
+
+/* DIR/precompression.csv (field table "precompression_case"), atomically;
+ * with o->plots the picture precompression (the four quantities against
+ * the case). */
+cb_status cb_precompression_write(const cb_precompression_result *r, const char *dir,
+                                  const cb_write_options *o, cb_write_report *rep,
+                                  cb_error *err);
+
 CB_END_DECLS
 
 #endif

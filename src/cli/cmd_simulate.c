@@ -16,7 +16,9 @@ static const char simulate_help[] =
     "usage: camboost simulate (--q1 LPM --p2 BAR | --p1 BAR --q1 LPM) [--p3 BAR]\n"
     "                         [--temp C] [-d FILE] [--line-volume L]\n"
     "                         [--load orifice|pressure] [--revolutions N]\n"
-    "                         [--lossless] [--step DEG] [-o DIR] [--json] [--no-plots]\n\n"
+    "                         [--lossless] [--step DEG] [-o DIR] [--json] [--no-plots]\n"
+    "       camboost simulate --precompression [--vary KEY=V1,V2,...] [--q1 LPM --p2 BAR]\n"
+    "                         [options above]\n\n"
     "The chamber-resolved time-domain model: the pressure of every chamber, of the\n"
     "three port lines and the speed of the free rotor integrated through the valve\n"
     "timing (SUNDIALS CVODES), to the periodic steady state (Newton shooting from\n"
@@ -38,7 +40,17 @@ static const char simulate_help[] =
     "                      chambers.csv over one revolution, spectrum.csv, and the\n"
     "                      pictures chambers, outlet, pv, spectrum (.gp, .png, .svg)\n"
     "  --json              JSON summary on stdout instead of a table\n"
-    "  --no-plots          no pictures (CSV files only)\n\n"
+    "  --no-plots          no pictures (CSV files only)\n"
+    "  --precompression    the precompression study: the point (default --q1 20\n"
+    "                      --p2 550) on a list of valve timings (built-in: the\n"
+    "                      design, no constant notch, P2 opening 2/4/6 deg late,\n"
+    "                      with a V notch, with foot decompression, wider lands)\n"
+    "                      against the P2 port and line ripple, overshoot and\n"
+    "                      lowest chamber pressure; -o default out/precompression:\n"
+    "                      precompression.csv and the picture precompression\n"
+    "  --vary KEY=V1,V2,.. with --precompression: sweep one design key instead\n"
+    "                      ([distributor] unless KEY is section.key), on top of\n"
+    "                      the design file\n\n"
     "Pressures are gauge. Exit 0 on success, 1 if the model does not run or a file\n"
     "cannot be written, 2 bad input.\n";
 
@@ -52,7 +64,8 @@ static const char *const params[][2] = {
 
 static int fail(const cb_error *err)
 {
-    const int usage = err->status == CB_ERR_RANGE || err->status == CB_ERR_INPUT;
+    const int usage = err->status == CB_ERR_RANGE || err->status == CB_ERR_INPUT ||
+                      err->status == CB_ERR_UNKNOWN_KEY;
     return cli_fail_err_map(usage ? CLI_USAGE : CLI_FAIL, err, params, N_PARAMS);
 }
 
@@ -69,8 +82,8 @@ static int parse_load(const char *opt, const char *text, void *target)
 }
 
 typedef struct simulate_opts {
-    const char *design, *outdir;
-    int have_p1, have_p2, have_q1, json, no_plots, lossless;
+    const char *design, *outdir, *vary;
+    int have_p1, have_p2, have_q1, have_outdir, json, no_plots, lossless, precompression;
     double step_deg;
     cb_simulate_settings s;
 } simulate_opts;
@@ -89,7 +102,9 @@ static int parse_simulate(int argc, char **argv, simulate_opts *o)
         {"--p3", NULL, CLI_REAL, &s->p3, -1e9, 1e9, CB_BAR},
         {"--temp", NULL, CLI_REAL, &s->temp, -273.0, 1000.0, 1.0, CB_ZERO_CELSIUS_K},
         {"--design", "-d", CLI_TEXT, &o->design},
-        {"--output", "-o", CLI_TEXT, &o->outdir},
+        {"--output", "-o", CLI_TEXT, &o->outdir, .seen = &o->have_outdir},
+        {"--precompression", NULL, CLI_FLAG, &o->precompression},
+        {"--vary", NULL, CLI_TEXT, &o->vary},
         {"--line-volume", NULL, CLI_REAL, &s->line_volume[1], -1e9, 1e9, CB_LITRE},
         {"--load", NULL, CLI_CUSTOM, &s->load, .parse = parse_load},
         {"--revolutions", NULL, CLI_INT, &s->revolutions, -1e9, 1e9},
@@ -103,6 +118,12 @@ static int parse_simulate(int argc, char **argv, simulate_opts *o)
         return rc;
     if (o->lossless)
         s->losses = 0;
+    if (o->vary && !o->precompression)
+        return cli_fail(CLI_USAGE, "simulate: --vary goes with --precompression");
+    if (o->precompression && !o->have_outdir)
+        o->outdir = "out/precompression";
+    if (o->precompression && !o->have_q1 && !o->have_p1 && !o->have_p2)
+        return CLI_OK; /* the study's default point */
     if (!o->have_q1 || o->have_p1 == o->have_p2)
         return cli_fail(CLI_USAGE, "simulate: give --q1 with --p2 (bench) or with --p1 (P1 held); got %s%s%s",
                         o->have_q1 ? "--q1 " : "", o->have_p1 ? "--p1 " : "", o->have_p2 ? "--p2 " : "");
@@ -137,6 +158,75 @@ static int report(const simulate_opts *o, const cb_simulate_result *r, const cb_
                : cli_fail(CLI_FAIL, "stdout: write failed");
 }
 
+static int precompression(const simulate_opts *o)
+{
+    cb_precompression_settings ps;
+    cb_precompression_settings_default(&ps);
+    ps.sim = o->s;
+    ps.step = o->step_deg * CB_DEG;
+    cb_error err;
+    if (o->vary) {
+        const char *eq = strchr(o->vary, '=');
+        char key[128];
+        if (!eq || eq == o->vary || (size_t)(eq - o->vary) >= sizeof key || !eq[1])
+            return cli_fail(CLI_USAGE, "simulate: --vary %s: give KEY=V1,V2,...", o->vary);
+        memcpy(key, o->vary, (size_t)(eq - o->vary));
+        key[eq - o->vary] = '\0';
+        if (cb_precompression_sweep(&ps, key, eq + 1, NULL, &err) != CB_OK)
+            return fail(&err);
+    }
+    cb_design d;
+    int rc = cli_load_design(o->design, &d);
+    if (rc != CLI_OK)
+        return rc;
+    cb_precompression_result r;
+    cb_write_options wo = {.plots = !o->no_plots};
+    cb_write_report rep;
+    memset(&rep, 0, sizeof rep);
+    if (cb_precompression_run(&d, &ps, &r, &err) != CB_OK)
+        return fail(&err);
+    if ((rc = cli_lock_dir(o->outdir)) != CLI_OK)
+        ; /* another run writes there (reported) */
+    else if (cb_precompression_write(&r, o->outdir, &wo, &rep, &err) != CB_OK)
+        rc = fail(&err);
+    else
+        cli_warn_report(&rep);
+    const cb_field_table *t = cb_field_table_find("precompression_case");
+    if (rc == CLI_OK && o->json) {
+        const char *files[CB_WRITE_MAX_FILES];
+        for (size_t i = 0; i < rep.nfiles; i++)
+            files[i] = rep.files[i];
+        cb_json *j = cb_json_new();
+        cb_status st = j ? cb_json_add_records(j, "cases", t, r.rows, (size_t)r.n, &err) : CB_ERR_NOMEM;
+        if (st == CB_OK && (cb_json_add_text(j, "output_dir", o->outdir) != CB_OK ||
+                            cb_json_add_texts(j, "files", files, rep.nfiles) != CB_OK))
+            st = CB_ERR_NOMEM;
+        if (st == CB_OK)
+            st = cb_json_write(stdout, j, &err);
+        cb_json_free(j);
+        if (st != CB_OK)
+            rc = cli_fail(CLI_FAIL, "stdout: JSON output failed");
+    } else if (rc == CLI_OK) {
+        printf("precompression study, design %s, Q1 %.2f L/min, p2 %.1f bar: %d cases; wrote %zu files in %s\n",
+               d.name, ps.sim.q1 / CB_LPM, ps.sim.p2 / CB_BAR, r.n, rep.nfiles, o->outdir);
+        printf("  case  port ripple %%  line ripple %%  p2 p-p bar  max bar  min bar  timing\n");
+        for (int k = 0; k < r.n; k++) {
+            const cb_precompression_row *w = &r.rows[k];
+            if (w->status == CB_PRECOMPRESSION_OK)
+                printf("  %4d  %13.2f  %13.4f  %10.3f  %7.1f  %7.1f  %s%s\n", w->index,
+                       w->q2_port_ripple_pct, w->q2_line_ripple_pct, w->p2_ripple / CB_BAR,
+                       w->max_chamber_pressure / CB_BAR, w->min_chamber_pressure / CB_BAR, w->label,
+                       w->settled ? "" : " (not settled)");
+            else
+                printf("  %4d  failed: %s  %s\n", w->index, w->reason, w->label);
+        }
+        if (fflush(stdout) != 0)
+            rc = cli_fail(CLI_FAIL, "stdout: write failed");
+    }
+    cb_precompression_free(&r);
+    return rc;
+}
+
 int cmd_simulate(int argc, char **argv)
 {
     if (cli_wants_help(argc, argv)) {
@@ -147,6 +237,8 @@ int cmd_simulate(int argc, char **argv)
     int rc = parse_simulate(argc, argv, &o);
     if (rc != CLI_OK)
         return rc;
+    if (o.precompression)
+        return precompression(&o);
     cb_design d;
     cb_model *m;
     if ((rc = cli_load_model(o.design, o.step_deg, &d, &m)) != CLI_OK)

@@ -105,4 +105,21 @@ ok=1
 [ ! -e "$TMP/bad" ] || { note "bad input wrote $TMP/bad"; ok=0; }
 done_case $ok
 
+# the precompression study: a sweep as a field table (JSON and CSV), one row
+# per value; a bad sweep is bad input
+run simulate --precompression --vary p2_foot_open_deg=0,4 -o "$TMP/pc" --json --no-plots
+ok=1
+[ "$rc" -eq 0 ] || { note "precompression: exit $rc: $err"; ok=0; }
+[ "$(grep -c '"timing": "p2_foot_open_deg=' "$TMP/out")" -eq 2 ] || { note "precompression: not 2 cases"; ok=0; }
+for k in q2_port_ripple_pct q2_line_ripple_pct p2_ripple_bar max_chamber_pressure_bar min_chamber_pressure_bar; do
+    grep -q "\"$k\"" "$TMP/out" || { note "precompression JSON lacks $k"; ok=0; }
+done
+[ "$(wc -l < "$TMP/pc/precompression.csv")" -eq 3 ] || { note "precompression.csv: not a header and 2 rows"; ok=0; }
+! grep -qiE 'nan|inf' "$TMP/pc/precompression.csv" || { note "precompression.csv holds NaN/inf"; ok=0; }
+done_case $ok
+run simulate --precompression --vary p2_foot_open_deg -o "$TMP/pcbad" --no-plots
+expect_usage_error "--vary without values" "--vary"
+run simulate --precompression --vary nosuchkey_deg=1,2 -o "$TMP/pcbad" --no-plots
+expect_usage_error "--vary with an unknown key" "nosuchkey_deg"
+
 cli_test_finish

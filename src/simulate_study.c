@@ -1,0 +1,315 @@
+/* camboost: studies on the chamber-resolved model (camboost/simulate.h):
+ * the precompression study (valve timings and notches against the P2
+ * ripple, the overshoot and the lowest chamber pressure). */
+#include <ctype.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "camboost/camboost.h"
+#include "camboost/simulate.h"
+#include "camboost/units.h"
+#include "fields_impl.h"
+#include "output_impl.h"
+#include "plot.h"
+
+/* ---- settings --------------------------------------------------------------- */
+
+static const char *const default_cases[] = {
+    "",
+    "notch_area_mm2=0",
+    "notch_area_mm2=0 p2_foot_open_deg=2",
+    "notch_area_mm2=0 p2_foot_open_deg=4",
+    "notch_area_mm2=0 p2_foot_open_deg=6",
+    "notch_area_mm2=0 p2_foot_open_deg=4 notch_length_deg=4",
+    "notch_area_mm2=0 p2_foot_open_deg=4 p3_foot_open_deg=4 notch_length_deg=4",
+    "notch_area_mm2=0 land_overlap_deg=2",
+};
+
+void cb_precompression_settings_default(cb_precompression_settings *s)
+{
+    memset(s, 0, sizeof *s);
+    cb_simulate_settings_default(&s->sim);
+    s->step = 1.0 * CB_DEG;
+    s->ncases = (int)(sizeof default_cases / sizeof default_cases[0]);
+    for (int k = 0; k < s->ncases; k++)
+        snprintf(s->cases[k], sizeof s->cases[k], "%s", default_cases[k]);
+}
+
+cb_status cb_precompression_sweep(cb_precompression_settings *s, const char *key,
+                                  const char *values, const char *base, cb_error *err)
+{
+    if (!key || !*key || !values || !*values)
+        return cb_error_set(err, CB_ERR_INPUT, "precompression: a sweep needs a key and values");
+    int n = 0;
+    const char *p = values;
+    while (*p) {
+        const char *e = strchr(p, ',');
+        const size_t len = e ? (size_t)(e - p) : strlen(p);
+        if (n >= CB_PRECOMPRESSION_MAX_CASES)
+            return cb_error_set_range(err, CB_ERR_RANGE, "precompression.cases", n + 1.0, 1.0,
+                                      CB_PRECOMPRESSION_MAX_CASES,
+                                      "precompression: more than %d values to sweep",
+                                      CB_PRECOMPRESSION_MAX_CASES);
+        const int k = snprintf(s->cases[n], sizeof s->cases[n], "%s%s%s=%.*s", base ? base : "",
+                               base && *base ? " " : "", key, (int)len, p);
+        if (k < 0 || (size_t)k >= sizeof s->cases[n])
+            return cb_error_set(err, CB_ERR_RANGE, "precompression: case %d is longer than %d characters",
+                                n + 1, CB_PRECOMPRESSION_CASE_MAX - 1);
+        n++;
+        p += len;
+        if (*p == ',')
+            p++;
+    }
+    s->ncases = n;
+    return CB_OK;
+}
+
+/* Apply the assignments of one case to d. */
+static cb_status apply_case(cb_design *d, const char *text, int index, cb_error *err)
+{
+    char buf[CB_PRECOMPRESSION_CASE_MAX];
+    snprintf(buf, sizeof buf, "%s", text);
+    char *save = NULL;
+    for (char *tok = strtok_r(buf, " \t", &save); tok; tok = strtok_r(NULL, " \t", &save)) {
+        char *eq = strchr(tok, '=');
+        if (!eq || eq == tok || !eq[1])
+            return cb_error_set(err, CB_ERR_INPUT,
+                                "precompression case %d \"%s\": \"%s\" is not key=value", index, text, tok);
+        *eq = '\0';
+        char name[128];
+        snprintf(name, sizeof name, "%s%s", strchr(tok, '.') ? "" : "distributor.", tok);
+        cb_error e;
+        const cb_status st = cb_design_set_text(d, name, eq + 1, &e);
+        if (st != CB_OK) {
+            if (err) {
+                *err = e;
+                if (snprintf(err->message, sizeof err->message, "precompression case %d: %s", index,
+                             e.message) < 0)
+                    err->message[0] = '\0';
+            }
+            return st;
+        }
+    }
+    cb_error e;
+    const cb_status st = cb_design_validate(d, &e);
+    if (st != CB_OK && err) {
+        *err = e;
+        if (snprintf(err->message, sizeof err->message, "precompression case %d (\"%s\"): %s", index,
+                     text, e.message) < 0)
+            err->message[0] = '\0';
+    }
+    return st;
+}
+
+cb_status cb_precompression_run(const cb_design *d, const cb_precompression_settings *s,
+                                cb_precompression_result *r, cb_error *err)
+{
+    memset(r, 0, sizeof *r);
+    if (s->ncases < 1 || s->ncases > CB_PRECOMPRESSION_MAX_CASES)
+        return cb_error_set_range(err, CB_ERR_RANGE, "precompression.cases", s->ncases, 1.0,
+                                  CB_PRECOMPRESSION_MAX_CASES,
+                                  "precompression: %d cases, give 1 to %d", s->ncases,
+                                  CB_PRECOMPRESSION_MAX_CASES);
+    cb_design *dc = malloc((size_t)s->ncases * sizeof *dc);
+    if (!dc)
+        return cb_error_set(err, CB_ERR_NOMEM, "out of memory");
+    cb_status st = CB_OK;
+    /* every case checked before the first run */
+    for (int k = 0; k < s->ncases && st == CB_OK; k++) {
+        dc[k] = *d;
+        st = apply_case(&dc[k], s->cases[k], k + 1, err);
+    }
+    if (st == CB_OK) {
+        cb_model *m = NULL;
+        st = cb_model_create(d, s->step, &m, err);
+        if (st == CB_OK)
+            st = cb_simulate_settings_check(m, &s->sim, err);
+        cb_model_free(m);
+    }
+    if (st == CB_OK && !(r->rows = calloc((size_t)s->ncases, sizeof *r->rows)))
+        st = cb_error_set(err, CB_ERR_NOMEM, "out of memory");
+    if (st != CB_OK) {
+        free(dc);
+        return st;
+    }
+    r->n = s->ncases;
+    r->sim = s->sim;
+    for (int k = 0; k < s->ncases; k++) {
+        cb_precompression_row *w = &r->rows[k];
+        w->index = k + 1;
+        snprintf(w->label, sizeof w->label, "%s", s->cases[k][0] ? s->cases[k] : "design");
+        cb_model *m = NULL;
+        cb_error e;
+        cb_simulate_result sr;
+        memset(&sr, 0, sizeof sr);
+        cb_status rs = cb_model_create(&dc[k], s->step, &m, &e);
+        if (rs == CB_OK)
+            rs = cb_simulate_run(m, &s->sim, &sr, &e);
+        cb_model_free(m);
+        if (rs == CB_ERR_NOMEM) {
+            free(dc);
+            cb_precompression_free(r);
+            return cb_error_set(err, CB_ERR_NOMEM, "out of memory");
+        }
+        if (rs != CB_OK) {
+            w->status = CB_PRECOMPRESSION_FAILED;
+            if (snprintf(w->reason, sizeof w->reason, "%s", e.message) < 0)
+                w->reason[0] = '\0';
+            continue;
+        }
+        w->status = CB_PRECOMPRESSION_OK;
+        w->settled = sr.settled;
+        w->stable = sr.stable;
+        w->start_dead_centre_timing = sr.start_dead_centre_timing;
+        w->p1 = sr.p1;
+        w->q2 = sr.q2;
+        w->speed_rpm = sr.speed_rpm;
+        w->efficiency = sr.efficiency;
+        w->q2_port_ripple_pct = sr.q2_port_ripple_pct;
+        w->q2_line_ripple_pct = sr.q2_line_ripple_pct;
+        w->p2_ripple = sr.p2_ripple;
+        w->max_chamber_pressure = sr.max_chamber_pressure;
+        w->min_chamber_pressure = sr.min_chamber_pressure;
+        w->floquet_multiplier = sr.floquet_multiplier;
+        cb_simulate_free(&sr);
+    }
+    free(dc);
+    return CB_OK;
+}
+
+void cb_precompression_free(cb_precompression_result *r)
+{
+    if (!r)
+        return;
+    free(r->rows);
+    memset(r, 0, sizeof *r);
+}
+
+/* ---- field table -------------------------------------------------------------- */
+
+typedef cb_precompression_row PR;
+
+static const char *pr_status_name(int s) { return s == CB_PRECOMPRESSION_OK ? "ok" : "failed"; }
+static const char *pr_status_text(const void *r) { return pr_status_name(((const PR *)r)->status); }
+
+#define OKW CB_WHEN(CB_PRECOMPRESSION_OK)
+#define PR_REAL(member, nm, un, sc, fmt, desc) CB_F_REAL(PR, member, nm, un, sc, fmt, OKW, desc)
+#define PR_BOOL(member, nm, desc)                                                  \
+    {.name = nm, .unit = "", .description = desc, .type = CB_FIELD_BOOL,           \
+     .offset = offsetof(PR, member), .when = OKW}
+
+static const cb_field precompression_fields[] = {
+    CB_F_INT(PR, index, "case", 0u, "case number (the picture's x axis)"),
+    CB_F_TEXT(PR, label, "timing", 0u,
+              "the design keys set on top of the design (\"design\": as given)"),
+    {.name = "status", .unit = "", .description = "ok, or failed (the dynamic model did not run: reason)",
+     .type = CB_FIELD_TEXT, .text = pr_status_text},
+    PR_REAL(q2_port_ripple_pct, "q2_port_ripple_pct", "%", 1.0, "%.3f",
+            "flow leaving the P2 port, 100 (max - min) / (2 mean)"),
+    PR_REAL(q2_line_ripple_pct, "q2_line_ripple_pct", "%", 1.0, "%.5f",
+            "flow into the load after the P2 line, 100 (max - min) / (2 mean)"),
+    PR_REAL(p2_ripple, "p2_ripple_bar", "bar", CB_BAR, "%.4f", "P2 line pressure, peak to peak"),
+    PR_REAL(max_chamber_pressure, "max_chamber_pressure_bar", "bar", CB_BAR, "%.3f",
+            "highest chamber pressure over the cycle (overshoot of a precompression)"),
+    PR_REAL(min_chamber_pressure, "min_chamber_pressure_bar", "bar", CB_BAR, "%.3f",
+            "lowest chamber pressure over the cycle (a decompression's undershoot, cavitation)"),
+    PR_REAL(p1, "p1_bar", "bar", CB_BAR, "%.4f", "P1 line pressure, cycle mean"),
+    PR_REAL(q2, "q2_lpm", "L/min", CB_LPM, "%.5f", "flow into the load, cycle mean"),
+    PR_REAL(speed_rpm, "speed_rpm", "rpm", 1.0, "%.3f", "block speed, cycle mean"),
+    PR_REAL(efficiency, "efficiency", "", 1.0, "%.5f", "eq. 14 from cycle powers"),
+    PR_BOOL(settled, "settled", "the periodic state was found"),
+    PR_REAL(floquet_multiplier, "floquet_multiplier", "", 1.0, "%.4f",
+            "largest multiplier of the lobe-period map (> 1: unstable periodic state)"),
+    PR_BOOL(start_dead_centre_timing, "start_dead_centre_timing",
+            "started from the quasi-static point of the dead-centre timing (the case traps a chamber)"),
+    {.name = "reason", .unit = "", .description = "why a case failed",
+     .type = CB_FIELD_TEXT, .offset = offsetof(PR, reason), .flags = CB_FIELD_OMIT_EMPTY},
+};
+
+const cb_field_table cb_precompression_fields = {
+    .name = "precompression_case",
+    .description = "one valve timing of the precompression study (precompression.csv rows, "
+                   "camboost simulate --precompression)",
+    .fields = precompression_fields,
+    .n = CB_F_COUNT(precompression_fields),
+    .record_size = sizeof(PR),
+    .has_status = 1,
+    .status_offset = offsetof(PR, status),
+    .status_name = pr_status_name,
+};
+
+/* ---- files ---------------------------------------------------------------------- */
+
+cb_status cb_precompression_write(const cb_precompression_result *r, const char *dir,
+                                  const cb_write_options *o, cb_write_report *rep,
+                                  cb_error *err)
+{
+    cb_write_options def;
+    if (!o) {
+        cb_write_options_default(&def);
+        o = &def;
+    }
+    cb_write_report local;
+    if (!rep)
+        rep = &local;
+    memset(rep, 0, sizeof *rep);
+    if (!r || !r->rows || r->n < 1)
+        return cb_error_set(err, CB_ERR_INPUT,
+                            "precompression: no result to write (run cb_precompression_run first)");
+    cb_status st = cb_mkdir(dir, err);
+    if (st == CB_OK)
+        st = cb_table_file_write(dir, "precompression.csv", &cb_precompression_fields, r->rows,
+                                 (size_t)r->n, rep, err);
+    if (st != CB_OK || !o->plots)
+        return st;
+    rep->images = 1;
+    /* columns of precompression.csv: 1 case, 4 port ripple, 5 line ripple,
+     * 6 p2 ripple, 7 max, 8 min chamber pressure */
+    char body[4096];
+    const int k = snprintf(
+        body, sizeof body,
+        "set datafile separator ','\n"
+        "set datafile missing ''\n"
+        "set multiplot layout 2,2 title \"Precompression study: %d valve timings at Q_1 = %.1f L/min, "
+        "p_2 = %.0f bar (cases: precompression.csv)\" font ',13'\n"
+        "set xrange [0.4:%d.6]\n"
+        "set xtics 1\n"
+        "set xlabel 'case'\n"
+        "set grid ytics\n"
+        "set style fill solid 0.6 noborder\n"
+        "set boxwidth 0.7\n"
+        "set key top right box opaque\n"
+        "set title 'P2 port flow ripple (leaving the port)'\n"
+        "set ylabel '± %%'\n"
+        "set yrange [0:*]\n"
+        "plot 'precompression.csv' skip 1 using 1:4 with boxes lc rgb '#d55e00' title 'port flow'\n"
+        "set title 'after the P2 line'\n"
+        "set ylabel '± %% (load flow)'\n"
+        "set y2label 'p_2 peak to peak [bar]'\n"
+        "set y2tics\n"
+        "set ytics nomirror\n"
+        "set y2range [0:*]\n"
+        "set boxwidth 0.34\n"
+        "plot 'precompression.csv' skip 1 using ($1-0.17):5 with boxes lc rgb '#0072b2' title 'load flow', "
+        "'' skip 1 using ($1+0.17):6 axes x1y2 with boxes lc rgb '#009e73' title 'p_2 peak to peak'\n"
+        "unset y2label\n"
+        "unset y2tics\n"
+        "set ytics mirror\n"
+        "set title 'overshoot: highest chamber pressure'\n"
+        "set ylabel 'bar'\n"
+        "set yrange [*:*]\n"
+        "set offsets 0, 0, graph 0.1, graph 0.1\n"
+        "plot 'precompression.csv' skip 1 using 1:7 with linespoints pt 7 lw 2 lc rgb '#cc79a7' title 'max chamber', "
+        "%.4g with lines dt 2 lc rgb '#555555' title 'p_2'\n"
+        "set title 'undershoot: lowest chamber pressure'\n"
+        "plot 'precompression.csv' skip 1 using 1:8 with linespoints pt 7 lw 2 lc rgb '#56b4e9' title 'min chamber', "
+        "%.4g with lines dt 2 lc rgb '#555555' title 'p_3'\n"
+        "unset multiplot\n",
+        r->n, r->sim.q1 / CB_LPM, r->sim.p2 / CB_BAR, r->n, r->sim.p2 / CB_BAR, r->sim.p3 / CB_BAR);
+    if (k < 0 || (size_t)k >= sizeof body)
+        return cb_error_set(err, CB_ERR_NOMEM, "precompression: picture script too long");
+    return plot_render_report(dir, "precompression", 1200, 900, body, "precompression", rep, err);
+}
