@@ -156,7 +156,7 @@ static void head(FILE *f, const cb_report *r)
 
 static void key_numbers(FILE *f, const cb_report *r, const report_files *fl)
 {
-    char b1[64], b2[64], b3[64], b4[64], b5[64];
+    char b1[64], b2[64], b3[64], b4[64], b5[64], b6[64], b7[64];
     const char *d = "report_design";
     fprintf(f, "<h2>Key numbers</h2>\n<table>\n");
     fprintf(f, "<tr><th class=l>motor / pump displacement</th><td>%s / %s cc/rev</td></tr>\n",
@@ -181,11 +181,18 @@ static void key_numbers(FILE *f, const cb_report *r, const report_files *fl)
     } else if (fl->have_map) {
         fprintf(f, "<tr><th class=l>best efficiency on the map</th><td>none: no point of the map boosts</td></tr>\n");
     }
-    if (fl->have_ripple)
-        fprintf(f, "<tr><th class=l>outlet flow ripple at %s bar, %s L/min</th><td>booster &plusmn;%s %% against &plusmn;%s %% for an oscillating intensifier</td></tr>\n",
+    if (fl->have_ripple) {
+        const int dyn = r->ripple.booster_source == CB_RIPPLE_SOURCE_DYNAMIC;
+        fprintf(f, "<tr><th class=l>outlet flow ripple at %s bar, %s L/min</th><td>port flow: booster &plusmn;%s %% (%s) against &plusmn;%s %% for an oscillating intensifier; "
+                   "into the same load after the same %s L line: &plusmn;%s %% against &plusmn;%s %%</td></tr>\n",
                 V(b1, "%g", "ripple", &r->ripple, "p1_bar"), V(b2, "%g", "ripple", &r->ripple, "q1_lpm"),
                 V(b3, "%.1f", "ripple", &r->ripple, "booster_ripple_pct"),
-                V(b4, "%.1f", "ripple", &r->ripple, "intensifier_ripple_pct"));
+                dyn ? "time-domain model" : "quasi-static estimate: the time-domain model's periodic state is not usable there",
+                V(b4, "%.1f", "ripple", &r->ripple, "intensifier_ripple_pct"),
+                V(b5, "%g", "ripple", &r->ripple, "line_volume_l"),
+                V(b6, "%.3f", "ripple", &r->ripple, "booster_line_ripple_pct"),
+                V(b7, "%.2f", "ripple", &r->ripple, "intensifier_line_ripple_pct"));
+    }
     if (fl->have_compare)
         fprintf(f, "<tr><th class=l>simulation vs bench (mean error)</th><td>pressure %s %%, flow %s %%</td></tr>\n",
                 V(b1, "%+.2f", "compare", &r->compare, "pressure_error_pct.mean"),
@@ -258,7 +265,7 @@ static void maps(FILE *f, const cb_report *r, const report_files *fl)
 
 static void ripple(FILE *f, const cb_report *r, const report_files *fl)
 {
-    char b1[64], b2[64], b3[64], cap[600];
+    char b1[64], b2[64], b3[64], cap[900];
     fprintf(f, "<h2>Flow ripple (paper fig. 17) and p&ndash;V loops (fig. 11)</h2>\n");
     if (!fl->have_ripple) {
         failed(f, r, CB_REPORT_RIPPLE, "The ripple study could not be made");
@@ -266,10 +273,14 @@ static void ripple(FILE *f, const cb_report *r, const report_files *fl)
     }
     const void *rr = &r->ripple;
     const cb_write_report *w = &fl->ripple;
+    const int dyn = r->ripple.booster_source == CB_RIPPLE_SOURCE_DYNAMIC;
     snprintf(cap, sizeof cap,
-             "Same inlet conditions (%s bar, %s L/min). The booster's dips come from the precompression of the foot chambers at each "
-             "commutation; the intensifier stops delivering at every stroke reversal.",
-             V(b1, "%g", "ripple", rr, "p1_bar"), V(b2, "%g", "ripple", rr, "q1_lpm"));
+             "Same inlet conditions (%s bar, %s L/min), the same outlet line and load. Top: the flow leaving each machine (booster: %s); "
+             "the booster's dips come from the foot chambers meeting p2 at each commutation, the intensifier stops delivering at every "
+             "stroke reversal. Bottom: the flow into the load after the line.%s",
+             V(b1, "%g", "ripple", rr, "p1_bar"), V(b2, "%g", "ripple", rr, "q1_lpm"),
+             dyn ? "the time-domain model's periodic state" : "the LABELLED quasi-static estimate",
+             dyn ? "" : " The time-domain model's periodic state is unstable or did not run there (summary.json: dynamic_reason).");
     figure(f, "ripple", w, "ripple", "Outlet flow over time against an oscillating intensifier", cap);
     snprintf(cap, sizeof cap,
              "Which multiples of the rotation frequency carry the ripple (N<sub>P</sub>&middot;N<sub>L</sub> commutations per revolution), "

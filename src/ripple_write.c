@@ -84,6 +84,18 @@ static const cb_field_table ripple_intensifier_table = {
 
 typedef cb_ripple_result RR;
 
+static const char *source_text(const void *r)
+{
+    return ((const RR *)r)->booster_source == CB_RIPPLE_SOURCE_DYNAMIC ? "dynamic" : "estimate";
+}
+
+static const char *dynamic_text(const void *r)
+{
+    static const char *const names[] = {"ok", "unstable", "failed", "off"};
+    const int k = ((const RR *)r)->dynamic_status;
+    return k >= 0 && k < 4 ? names[k] : "off";
+}
+
 static const char *status_text(const void *r)
 {
     return cb_point_status_name(((const RR *)r)->point.status);
@@ -114,6 +126,14 @@ static const cb_field ripple_fields[] = {
     R(point.p3, "p3_bar", "bar", CB_BAR, "low-pressure port P3, gauge"),
     R(point.speed_rpm, "speed_rpm", "rpm", 1.0, "block speed"),
     R(rotation_hz, "rotation_hz", "Hz", 1.0, "rotation frequency n, the fundamental of the harmonics"),
+    {.name = "booster_source", .unit = "", .type = CB_FIELD_TEXT, .text = source_text,
+     .description = "where the booster's port flow comes from: dynamic (the time-domain model's periodic state) or estimate (the quasi-static commutation relaxation, when the dynamic state is unstable, failed or off)"},
+    {.name = "dynamic_status", .unit = "", .type = CB_FIELD_TEXT, .text = dynamic_text,
+     .description = "the time-domain model at the point: ok, unstable, failed or off"},
+    {.name = "dynamic_reason", .unit = "", .type = CB_FIELD_TEXT, .offset = offsetof(RR, dynamic_reason),
+     .flags = CB_FIELD_NO_CSV | CB_FIELD_OMIT_EMPTY, .description = "why the dynamic model's outlet is not used"},
+    R(floquet_multiplier, "floquet_multiplier", "", 1.0,
+      "largest multiplier of the dynamic periodic state per lobe period (> 1 unstable)"),
     R(booster.mean, "booster_mean_lpm", "L/min", CB_LPM, "booster Q2, mean over the revolution"),
     R(booster.min, "booster_min_lpm", "L/min", CB_LPM, "booster Q2, least"),
     R(booster.max, "booster_max_lpm", "L/min", CB_LPM, "booster Q2, most"),
@@ -121,6 +141,20 @@ static const cb_field ripple_fields[] = {
     R(booster.peak_to_peak, "booster_peak_to_peak_lpm", "L/min", CB_LPM, "booster Q2, max - min"),
     R(booster.dip_pct, "booster_dip_pct", "%", 1.0, "booster Q2, 100 (min - mean) / mean"),
     R(booster.rise_pct, "booster_rise_pct", "%", 1.0, "booster Q2, 100 (max - mean) / mean"),
+    R(booster_dynamic.ripple_pct, "booster_dynamic_ripple_pct", "%", 1.0,
+      "flow leaving the P2 port in the dynamic model's periodic state (whether used or not)"),
+    R(booster_estimate.ripple_pct, "booster_estimate_ripple_pct", "%", 1.0,
+      "LABELLED ESTIMATE: the quasi-static point's port flow, compression spread by an assumed relaxation over each opening"),
+    R(booster_line.ripple_pct, "booster_line_ripple_pct", "%", 1.0,
+      "booster flow into the load after the P2 line (line_volume_l into the load orifice)"),
+    R(booster_line_p2_ripple, "booster_line_p2_ripple_bar", "bar", CB_BAR, "booster P2 line pressure, peak to peak"),
+    R(booster_line_p2, "booster_line_p2_bar", "bar", CB_BAR, "booster P2 line pressure, mean"),
+    R(intensifier_line.ripple_pct, "intensifier_line_ripple_pct", "%", 1.0,
+      "intensifier flow into the same load after the same line"),
+    R(intensifier_line_p2_ripple, "intensifier_line_p2_ripple_bar", "bar", CB_BAR,
+      "intensifier line pressure, peak to peak"),
+    R(intensifier_line_p2, "intensifier_line_p2_bar", "bar", CB_BAR, "intensifier line pressure, mean"),
+    R(load_area, "load_area_mm2", "mm2", CB_MM2, "the load orifice of both lines (passes the booster's mean flow at its mean p2)"),
     R(intensifier.cycle.q_mean, "intensifier_mean_lpm", "L/min", CB_LPM,
       "intensifier outlet flow, mean: Q_P / i less the compressibility loss"),
     R(intensifier.cycle.q_ideal, "intensifier_ideal_mean_lpm", "L/min", CB_LPM, "intensifier Q_P / i"),
@@ -144,7 +178,7 @@ static const cb_field ripple_fields[] = {
     R(line_bulk_modulus, "line_bulk_modulus_mpa", "MPa", CB_MPA, "oil tangent bulk modulus at p2 in the line"),
     {.name = "harmonics", .unit = "", .type = CB_FIELD_ARRAY, .sub = &cb_harmonic_fields,
      .offset = offsetof(RR, harmonics), .count_offset = offsetof(RR, orders),
-     .description = "harmonics of the booster's Q2, orders of the rotation frequency"},
+     .description = "harmonics of the booster's port flow Q2, orders of the rotation frequency"},
     R(window, "window_ms", "ms", CB_MS, "time span of ripple.csv"),
 };
 
@@ -161,6 +195,12 @@ static const cb_field sample_fields[] = {
     CB_F_REAL(cb_ripple_sample, q_booster, "booster_q2_lpm", "L/min", CB_LPM, "%.6f", 0, "booster outlet flow Q2"),
     CB_F_REAL(cb_ripple_sample, q_intensifier, "intensifier_q_lpm", "L/min", CB_LPM, "%.6f", 0,
               "intensifier outlet flow"),
+    CB_F_REAL(cb_ripple_sample, q_booster_estimate, "booster_estimate_q2_lpm", "L/min", CB_LPM, "%.6f", 0,
+              "booster port flow, the quasi-static estimate (labelled)"),
+    CB_F_REAL(cb_ripple_sample, q_booster_line, "booster_line_q_lpm", "L/min", CB_LPM, "%.6f", 0,
+              "booster flow into the load after the P2 line"),
+    CB_F_REAL(cb_ripple_sample, q_intensifier_line, "intensifier_line_q_lpm", "L/min", CB_LPM, "%.6f", 0,
+              "intensifier flow into the same load after the same line"),
 };
 
 const cb_field_table cb_ripple_sample_fields = {
@@ -249,35 +289,48 @@ static cb_status plot_ripple(const char *dir, const RR *r, cb_write_report *rep,
     const cb_ripple_stats *bs = &r->booster;
     const cb_intensifier_cycle *ic = &r->intensifier.cycle;
     const cb_point *p = &r->point;
-    char body[6000];
+    char body[8000];
     const double bm = bs->mean / CB_LPM, im = ic->q_mean / CB_LPM;
     const double ymax = fmax(bs->max, ic->q_peak) / CB_LPM;
-    const double trev = r->rotation_period / CB_MS;
-    const double pad = fmax(0.08 * (bs->max - bs->min) / CB_LPM, 0.01 * bm);
-    snprintf(body, sizeof body,
-             "set datafile separator ','\n"
-             "set multiplot layout 2,1 title \"Outlet flow, %.0f bar and %.1f L/min inlet, p3 = %.0f bar (paper fig. 17)\" font ',13'\n"
-             "set key top right box opaque samplen 2.5 spacing 1.2\n"
-             "set xlabel 'time [ms]'\n"
-             "set ylabel 'outlet flow [L/min]'\n"
-             "set xrange [0:%.6g]\n"
-             "set yrange [0:%.6g]\n"
-             "set title \"both machines fed with the same flow at the same pressure\"\n"
-             "plot 'ripple.csv' skip 1 using 1:3 with steps ls 2 lw 1.6 "
-             "title \"oscillating intensifier (i = %.2f, %.2f Hz): ±%.1f %% (min 0 = %+.0f %%, max %+.1f %%), mean %.3f L/min\", \\\n"
-             "     '' skip 1 using 1:2 with lines ls 1 lw 1.8 "
-             "title \"RPCLB booster Q_2: ±%.2f %%, mean %.3f L/min\"\n"
-             "set title \"RPCLB booster alone, one block revolution (%.1f ms at %.0f rpm): ±%.2f %%, peak to peak %.3f L/min\"\n"
-             "unset key\n"
-             "set xrange [0:%.6g]\n"
-             "set yrange [%.6g:%.6g]\n"
-             "plot 'ripple.csv' skip 1 using 1:2 with lines ls 1 lw 2, %.8g with lines dt 2 lc rgb '#555555' lw 1.2\n"
-             "unset multiplot\n",
-             p->p1 / CB_BAR, p->q1 / CB_LPM, p->p3 / CB_BAR, r->window / CB_MS, 1.25 * ymax,
-             r->intensifier.machine.ratio, ic->frequency, ic->ripple_pct, ic->dip_pct, ic->rise_pct, im,
-             bs->ripple_pct, bm,
-             trev, p->speed_rpm, bs->ripple_pct, bs->peak_to_peak / CB_LPM,
-             trev, bs->min / CB_LPM - pad, bs->max / CB_LPM + pad, bm);
+    const double lmin = fmin(r->booster_line.min, r->intensifier_line.min) / CB_LPM;
+    const double lmax = fmax(r->booster_line.max, r->intensifier_line.max) / CB_LPM;
+    const double lpad = fmax(0.1 * (lmax - lmin), 0.002 * lmax);
+    const int dyn = r->booster_source == CB_RIPPLE_SOURCE_DYNAMIC;
+    char src[200];
+    if (dyn)
+        snprintf(src, sizeof src, "booster: the time-domain model's port flow");
+    else
+        snprintf(src, sizeof src, "booster: quasi-static ESTIMATE (time-domain model %s)",
+                 r->dynamic_status == CB_RIPPLE_DYNAMIC_UNSTABLE ? "unstable there"
+                 : r->dynamic_status == CB_RIPPLE_DYNAMIC_OFF    ? "off"
+                                                                 : "failed there");
+    const int k = snprintf(
+        body, sizeof body,
+        "set datafile separator ','\n"
+        "set multiplot layout 2,1 title \"Outlet flow, %.0f bar and %.1f L/min inlet, p3 = %.0f bar (paper fig. 17)\" font ',13'\n"
+        "set key top right box opaque samplen 2.5 spacing 1.2\n"
+        "set xlabel 'time [ms]'\n"
+        "set ylabel 'outlet flow [L/min]'\n"
+        "set xrange [0:%.6g]\n"
+        "set yrange [%.6g:%.6g]\n"
+        "set title \"flow leaving each machine (port flow), both fed with the same flow at the same pressure; %s\"\n"
+        "plot 'ripple.csv' skip 1 using 1:3 with steps ls 2 lw 1.6 "
+        "title \"oscillating intensifier (i = %.2f, %.2f Hz): ±%.1f %%, mean %.3f L/min\", \\\n"
+        "     '' skip 1 using 1:2 with lines ls 1 lw 1.4 "
+        "title \"RPCLB booster Q_2 (%s): ±%.2f %%, mean %.3f L/min\"\n"
+        "set title \"flow into the same load orifice after the same %.2f L line: booster ±%.3f %% (p_2 %.2f bar p-p), "
+        "intensifier ±%.2f %% (%.1f bar p-p)\"\n"
+        "set yrange [%.6g:%.6g]\n"
+        "plot 'ripple.csv' skip 1 using 1:6 with lines ls 2 lw 1.6 title 'intensifier after the line', "
+        "'' skip 1 using 1:5 with lines ls 1 lw 2 title 'booster after the line'\n"
+        "unset multiplot\n",
+        p->p1 / CB_BAR, p->q1 / CB_LPM, p->p3 / CB_BAR, r->window / CB_MS,
+        fmin(0.0, bs->min / CB_LPM), 1.25 * ymax, src, r->intensifier.machine.ratio, ic->frequency,
+        ic->ripple_pct, im, dyn ? "dynamic" : "estimate", bs->ripple_pct, bm, r->line_volume / CB_LITRE,
+        r->booster_line.ripple_pct, r->booster_line_p2_ripple / CB_BAR, r->intensifier_line.ripple_pct,
+        r->intensifier_line_p2_ripple / CB_BAR, lmin - lpad, lmax + 3 * lpad);
+    if (k < 0 || (size_t)k >= sizeof body)
+        return cb_error_set(err, CB_ERR_NOMEM, "ripple: picture script too long");
     return render(dir, "ripple", 1200, 860, body, rep, err);
 }
 

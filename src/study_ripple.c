@@ -2,6 +2,7 @@
  * §4.3, fig. 17; p-V loops of fig. 11). */
 #include "camboost/camboost.h"
 #include "camboost/ripple.h"
+#include "camboost/simulate.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -175,6 +176,7 @@ void cb_ripple_settings_default(cb_ripple_settings *s, const cb_design *d)
         d = &ref;
     }
     s->intensifier = d->intensifier;
+    s->dynamic = 1;
 }
 
 void cb_ripple_free(cb_ripple_result *r)
@@ -184,6 +186,7 @@ void cb_ripple_free(cb_ripple_result *r)
     free(r->harmonics);
     free(r->intensifier.harmonics);
     free(r->samples);
+    free(r->q_revolution);
     if (r->angles.theta)
         cb_point_angles_free(&r->angles);
     memset(r, 0, sizeof *r);
@@ -219,7 +222,129 @@ static cb_status check_settings(const cb_ripple_settings *s, cb_error *err)
     return CB_OK;
 }
 
-/* The booster: point, record, statistics and spectrum of Q2. */
+/* The load orifice of the line model: Cd 0.7 (as the dynamic model's
+ * default load), hydraulic diameter of a round hole. */
+#define LINE_LOAD_XI (1.0 / (0.7 * 0.7))
+
+typedef struct line_model {
+    double volume, modulus, area, rho, nu, re_crit;
+} line_model;
+
+static double load_flow(const line_model *l, double p)
+{
+    return cb_orifice_flow(p, l->area, sqrt(4.0 * l->area / M_PI), LINE_LOAD_XI, l->rho, l->nu,
+                           l->re_crit);
+}
+
+/* The periodic steady state of a line volume fed by the periodic flow q
+ * (n samples over `period`, uniform) and drained by the load orifice:
+ * V/K dp/dt = q - Q_load(p), trapezoidal in time, repeated period after
+ * period until it repeats itself. q_load and p (n each) at the samples;
+ * stats of both. */
+static void line_periodic(const line_model *l, const double *q, size_t n, double period,
+                          double *q_load, double *p)
+{
+    const double dt = period / (double)n, c = 0.5 * dt * l->modulus / l->volume;
+    double mean = 0.0;
+    for (size_t i = 0; i < n; i++)
+        mean += q[i] / (double)n;
+    /* start at the pressure that passes the mean flow */
+    double x = 0.5 * l->rho * LINE_LOAD_XI * pow(fmax(mean, 0.0) / l->area, 2.0);
+    for (int it = 0; it < 5000; it++) {
+        const double x0 = x;
+        double g = load_flow(l, x);
+        for (size_t i = 0; i < n; i++) {
+            p[i] = x;
+            q_load[i] = g;
+            const double qa = q[i], qb = q[(i + 1) % n];
+            double y = x;
+            for (int k = 0; k < 30; k++) {
+                const double h = 1e-7 * fabs(y) + 1.0;
+                const double gy = load_flow(l, y), gh = load_flow(l, y + h);
+                const double f = y - x - c * (qa - g + qb - gy);
+                const double df = 1.0 + c * (gh - gy) / h;
+                const double step = f / df;
+                y -= step;
+                if (y < 0.0)
+                    y = 0.0;
+                if (fabs(step) < 1e-9 * fabs(y) + 1e-6)
+                    break;
+            }
+            x = y;
+            g = load_flow(l, x);
+        }
+        if (fabs(x - x0) < 1e-9 * fabs(x) + 1e-3)
+            break;
+    }
+}
+
+/* The booster's port flow over one revolution from the dynamic model's
+ * periodic state, resampled uniformly in time. */
+static cb_status dynamic_booster(const cb_model *m, const cb_ripple_settings *s, cb_ripple_result *r,
+                                 cb_simulate_result *sr)
+{
+    const cb_point *p = &r->point;
+    cb_simulate_settings ss;
+    cb_simulate_settings_default(&ss);
+    ss.form = CB_SIMULATE_P1_Q1;
+    ss.p1 = p->p1;
+    ss.q1 = p->q1;
+    ss.p3 = p->p3;
+    ss.temp = p->temp;
+    ss.losses = s->point.losses;
+    ss.line_volume[1] = s->line_volume;
+    cb_error e;
+    cb_status st = cb_simulate_run(m, &ss, sr, &e);
+    if (st != CB_OK) {
+        r->dynamic_status = CB_RIPPLE_DYNAMIC_FAILED;
+        snprintf(r->dynamic_reason, sizeof r->dynamic_reason, "the dynamic model did not run: %.200s",
+                 e.message);
+        return st == CB_ERR_NOMEM ? st : CB_OK;
+    }
+    r->floquet_multiplier = sr->floquet_multiplier;
+    cb_ripple_stats_eval(sr->q_port2, (size_t)sr->samples, &r->booster_dynamic);
+    if (!sr->settled) {
+        r->dynamic_status = CB_RIPPLE_DYNAMIC_FAILED;
+        snprintf(r->dynamic_reason, sizeof r->dynamic_reason,
+                 "the dynamic model did not settle (cycle change %.2g)", sr->cycle_change);
+    } else if (!sr->stable) {
+        r->dynamic_status = CB_RIPPLE_DYNAMIC_UNSTABLE;
+        snprintf(r->dynamic_reason, sizeof r->dynamic_reason,
+                 "the dynamic periodic state is unstable (Floquet multiplier %.2f per lobe period: the "
+                 "rotor hunts away from it)",
+                 sr->floquet_multiplier);
+    } else {
+        r->dynamic_status = CB_RIPPLE_DYNAMIC_OK;
+    }
+    return CB_OK;
+}
+
+/* Resample the dynamic record (uniform in angle) uniformly in time. */
+static cb_status resample_dynamic(const cb_simulate_result *sr, double period, cb_ripple_result *r)
+{
+    const size_t n = (size_t)sr->samples;
+    double *q = malloc(n * sizeof *q);
+    if (!q)
+        return CB_ERR_NOMEM;
+    size_t j = 0;
+    for (size_t i = 0; i < n; i++) {
+        const double t = period * (double)i / (double)n;
+        while (j + 1 < n && sr->time[j + 1] <= t)
+            j++;
+        const double t0 = sr->time[j], t1 = j + 1 < n ? sr->time[j + 1] : period;
+        const double q1 = j + 1 < n ? sr->q_port2[j + 1] : sr->q_port2[0];
+        const double w = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
+        q[i] = (1.0 - w) * sr->q_port2[j] + w * q1;
+    }
+    free(r->q_revolution);
+    r->q_revolution = q;
+    r->n_revolution = n;
+    return CB_OK;
+}
+
+/* The booster: point, record, statistics and spectrum of Q2 (the dynamic
+ * model's where it is settled and stable, else the quasi-static estimate),
+ * and both machines' flows after the same line into the same load. */
 static cb_status booster_setup(const cb_model *m, const cb_ripple_settings *s,
                                cb_ripple_result *r, cb_error *err)
 {
@@ -235,17 +360,43 @@ static cb_status booster_setup(const cb_model *m, const cb_ripple_settings *s,
     if (p->status == CB_POINT_INOPERABLE || p->status == CB_POINT_NOT_CONVERGED)
         return cb_error_set(err, CB_ERR_NOT_CONVERGED, "ripple: the booster point at %g bar, %g L/min is %s: %s",
                             p->p1 / CB_BAR, p->q1 / CB_LPM, cb_point_status_name(p->status), p->reason);
-    const double omega = fabs(p->omega);
+    double omega = fabs(p->omega);
     if (!(omega > 0.0))
         return cb_error_set(err, CB_ERR_NOT_CONVERGED, "ripple: the booster does not turn at %g bar, %g L/min",
                             p->p1 / CB_BAR, p->q1 / CB_LPM);
     r->pistons = d->pistons;
     r->lobes = d->lobes;
     r->pistons_times_lobes = d->pistons * d->lobes;
+    r->floquet_multiplier = NAN;
+    /* the quasi-static estimate (constant speed: uniform in time) */
+    const size_t ne = (size_t)r->angles.steps;
+    cb_ripple_stats_eval(r->angles.q_port2, ne, &r->booster_estimate);
+    r->n_revolution = ne;
+    r->q_revolution = malloc(ne * sizeof *r->q_revolution);
+    if (!r->q_revolution)
+        return cb_error_set(err, CB_ERR_NOMEM, "ripple: out of memory");
+    memcpy(r->q_revolution, r->angles.q_port2, ne * sizeof *r->q_revolution);
+    r->booster_source = CB_RIPPLE_SOURCE_ESTIMATE;
+    r->dynamic_status = CB_RIPPLE_DYNAMIC_OFF;
+    double p2 = p->p2;
+    if (s->dynamic) {
+        cb_simulate_result sr;
+        memset(&sr, 0, sizeof sr);
+        st = dynamic_booster(m, s, r, &sr);
+        if (st == CB_OK && r->dynamic_status == CB_RIPPLE_DYNAMIC_OK) {
+            omega = sr.omega;
+            p2 = sr.p2;
+            st = resample_dynamic(&sr, 2.0 * M_PI / omega, r);
+            r->booster_source = CB_RIPPLE_SOURCE_DYNAMIC;
+        }
+        cb_simulate_free(&sr);
+        if (st != CB_OK)
+            return cb_error_set(err, CB_ERR_NOMEM, "ripple: out of memory");
+    }
     r->rotation_period = 2.0 * M_PI / omega;
     r->rotation_hz = 1.0 / r->rotation_period;
-    const size_t n = (size_t)r->angles.steps;
-    cb_ripple_stats_eval(r->angles.q_port2, n, &r->booster);
+    const size_t n = r->n_revolution;
+    cb_ripple_stats_eval(r->q_revolution, n, &r->booster);
     const int kdef = 4 * r->pistons_times_lobes;
     const int kmax = (int)(n / 2);
     if (s->orders > kmax)
@@ -257,9 +408,13 @@ static cb_status booster_setup(const cb_model *m, const cb_ripple_settings *s,
     if (!r->harmonics)
         return cb_error_set(err, CB_ERR_NOMEM, "ripple: out of memory");
     r->line_volume = s->line_volume;
-    r->line_bulk_modulus = cb_fluid_bulk_modulus(&m->fluid, p->temp, p->p2);
+    r->line_bulk_modulus = cb_fluid_bulk_modulus(&m->fluid, p->temp, p2);
     r->capacitance = cb_line_capacitance(r->line_volume, r->line_bulk_modulus);
-    return cb_ripple_spectrum(r->angles.q_port2, n, r->rotation_hz, r->capacitance, r->orders,
+    /* the load orifice passing the booster's mean flow at its mean p2 */
+    r->load_area = r->booster.mean / sqrt(2.0 * fmax(p2, CB_BAR) /
+                                          (cb_fluid_density(&m->fluid, p->temp, p->p3) * LINE_LOAD_XI));
+    r->booster_line_p2 = p2;
+    return cb_ripple_spectrum(r->q_revolution, n, r->rotation_hz, r->capacitance, r->orders,
                               r->harmonics, &r->dominant, err);
 }
 
@@ -324,31 +479,91 @@ static cb_status intensifier_setup(const cb_model *m, const cb_ripple_settings *
     return CB_OK;
 }
 
-/* Both flows on one time axis: one sample per booster grid step, so Q2(t)
- * is the record itself, unless the window needs too many. */
-static cb_status series_setup(const cb_ripple_settings *s, cb_ripple_result *r, cb_error *err)
+/* Both machines' flows after the line, each at its periodic state. */
+static cb_status line_setup(const cb_model *m, cb_ripple_result *r, double **qb_line,
+                            double **qi_line, double **qi_port, size_t *ni, cb_error *err)
+{
+    const cb_point *p = &r->point;
+    const line_model l = {r->line_volume, r->line_bulk_modulus, r->load_area,
+                          cb_fluid_density(&m->fluid, p->temp, p->p3),
+                          cb_fluid_kinematic_viscosity(&m->fluid, p->temp, p->p3),
+                          cb_model_design(m)->critical_reynolds};
+    const size_t nb = r->n_revolution;
+    const double ti = 1.0 / r->intensifier.cycle.frequency;
+    *ni = 4000;
+    double *pb = malloc(nb * sizeof *pb), *pi = malloc(*ni * sizeof *pi);
+    *qb_line = malloc(nb * sizeof **qb_line);
+    *qi_line = malloc(*ni * sizeof **qi_line);
+    *qi_port = malloc(*ni * sizeof **qi_port);
+    if (!pb || !pi || !*qb_line || !*qi_line || !*qi_port) {
+        free(pb);
+        free(pi);
+        return cb_error_set(err, CB_ERR_NOMEM, "ripple: out of memory");
+    }
+    line_periodic(&l, r->q_revolution, nb, r->rotation_period, *qb_line, pb);
+    for (size_t i = 0; i < *ni; i++)
+        (*qi_port)[i] = cb_intensifier_flow(&r->intensifier.cycle, ti * (double)i / (double)*ni);
+    line_periodic(&l, *qi_port, *ni, ti, *qi_line, pi);
+    cb_ripple_stats_eval(*qb_line, nb, &r->booster_line);
+    cb_ripple_stats_eval(*qi_line, *ni, &r->intensifier_line);
+    cb_ripple_stats ps;
+    cb_ripple_stats_eval(pb, nb, &ps);
+    r->booster_line_p2 = ps.mean;
+    r->booster_line_p2_ripple = ps.peak_to_peak;
+    cb_ripple_stats_eval(pi, *ni, &ps);
+    r->intensifier_line_p2 = ps.mean;
+    r->intensifier_line_p2_ripple = ps.peak_to_peak;
+    free(pb);
+    free(pi);
+    return CB_OK;
+}
+
+/* Both flows on one time axis: one sample per booster record step, so
+ * Q2(t) is the record itself, unless the window needs too many. */
+static cb_status series_setup(const cb_model *m, const cb_ripple_settings *s, cb_ripple_result *r,
+                              cb_error *err)
 {
     r->window = s->window > 0.0 ? s->window : 3.0 / r->intensifier.cycle.frequency;
-    r->dt = r->rotation_period / r->angles.steps;
+    r->dt = r->rotation_period / (double)r->n_revolution;
     if (r->window / r->dt + 1.0 > CB_RIPPLE_MAX_SAMPLES)
         r->dt = r->window / (CB_RIPPLE_MAX_SAMPLES - 1);
     const size_t ns = (size_t)floor(r->window / r->dt + 1e-9) + 1;
-    double *qb = malloc(ns * sizeof *qb);
+    double *qb_line = NULL, *qi_line = NULL, *qi_port = NULL;
+    size_t ni = 0;
+    cb_status st = line_setup(m, r, &qb_line, &qi_line, &qi_port, &ni, err);
+    double *qb = malloc(ns * sizeof *qb), *qe = malloc(ns * sizeof *qe);
+    double *qbl = malloc(ns * sizeof *qbl), *qil = malloc(ns * sizeof *qil);
     r->samples = malloc(ns * sizeof *r->samples);
-    if (!qb || !r->samples) {
-        free(qb);
-        return cb_error_set(err, CB_ERR_NOMEM, "ripple: out of memory (%zu samples)", ns);
-    }
+    if (st == CB_OK && (!qb || !qe || !qbl || !qil || !r->samples))
+        st = cb_error_set(err, CB_ERR_NOMEM, "ripple: out of memory (%zu samples)", ns);
     r->n_samples = ns;
-    cb_status st = cb_periodic_sample(r->angles.q_port2, (size_t)r->angles.steps, r->rotation_period,
-                                      0.0, r->dt, ns, qb, err);
+    const double ti = 1.0 / r->intensifier.cycle.frequency;
+    /* the estimate turns at the quasi-static speed */
+    const double te = 2.0 * M_PI / fabs(r->point.omega);
+    if (st == CB_OK)
+        st = cb_periodic_sample(r->q_revolution, r->n_revolution, r->rotation_period, 0.0, r->dt, ns, qb, err);
+    if (st == CB_OK)
+        st = cb_periodic_sample(r->angles.q_port2, (size_t)r->angles.steps, te, 0.0, r->dt, ns, qe, err);
+    if (st == CB_OK)
+        st = cb_periodic_sample(qb_line, r->n_revolution, r->rotation_period, 0.0, r->dt, ns, qbl, err);
+    if (st == CB_OK)
+        st = cb_periodic_sample(qi_line, ni, ti, 0.0, r->dt, ns, qil, err);
     for (size_t i = 0; st == CB_OK && i < ns; i++) {
         cb_ripple_sample *x = &r->samples[i];
         x->time = (double)i * r->dt;
         x->q_booster = qb[i];
         x->q_intensifier = cb_intensifier_flow(&r->intensifier.cycle, x->time);
+        x->q_booster_estimate = qe[i];
+        x->q_booster_line = qbl[i];
+        x->q_intensifier_line = qil[i];
     }
     free(qb);
+    free(qe);
+    free(qbl);
+    free(qil);
+    free(qb_line);
+    free(qi_line);
+    free(qi_port);
     return st;
 }
 
@@ -411,7 +626,9 @@ static int all_finite(const cb_ripple_result *r)
         if (!isfinite(r->harmonics[k].q_amplitude) || !isfinite(r->harmonics[k].p_amplitude))
             return 0;
     for (size_t i = 0; i < r->n_samples; i++)
-        if (!isfinite(r->samples[i].q_booster) || !isfinite(r->samples[i].q_intensifier))
+        if (!isfinite(r->samples[i].q_booster) || !isfinite(r->samples[i].q_intensifier) ||
+            !isfinite(r->samples[i].q_booster_estimate) || !isfinite(r->samples[i].q_booster_line) ||
+            !isfinite(r->samples[i].q_intensifier_line))
             return 0;
     const cb_point_angles *a = &r->angles;
     const size_t np = (size_t)a->steps * (size_t)a->pistons;
@@ -431,7 +648,7 @@ cb_status cb_ripple_run(const cb_model *m, const cb_ripple_settings *s, cb_rippl
     if (st == CB_OK)
         st = intensifier_setup(m, s, r, err);
     if (st == CB_OK)
-        st = series_setup(s, r, err);
+        st = series_setup(m, s, r, err);
     if (st == CB_OK) {
         pv_setup(m, r);
         if (!all_finite(r))

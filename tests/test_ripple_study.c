@@ -22,6 +22,7 @@
 
 #include "camboost/camboost.h"
 #include "camboost/output.h"
+#include "camboost/simulate.h"
 #include "camboost/units.h"
 
 static void assert_near(double got, double want, double tol, const char *what)
@@ -284,6 +285,55 @@ static void bad_settings_name_the_parameter(void **state)
 
 /* The files: CSV tables with their headers and one row per record, the
  * report listing them; no pictures asked, none written. */
+/* The booster's outlet from the time-domain model. At 40 L/min its
+ * periodic state is stable and the study takes it: the port flow is the
+ * dynamic model's, and the study's own line model (the port flow into a
+ * line volume and a load orifice) gives the load flow and line pressure
+ * the full model integrates with its P2 line (the line's reaction on the
+ * port flow is the small difference). At the paper's 20 L/min the periodic
+ * state is unstable: the study still finishes, says so, and takes the
+ * labelled quasi-static estimate. */
+static void booster_outlet_comes_from_the_dynamic_model(void **state)
+{
+    const fixture *f = *state;
+    cb_ripple_settings s = f->s;
+    s.point.q1 = 40.0 * CB_LPM;
+    cb_ripple_result r;
+    run_ok(f, &s, &r);
+    assert_int_equal(r.booster_source, CB_RIPPLE_SOURCE_DYNAMIC);
+    assert_int_equal(r.dynamic_status, CB_RIPPLE_DYNAMIC_OK);
+    assert_true(r.floquet_multiplier < 1.0);
+    cb_simulate_settings ss;
+    cb_simulate_settings_default(&ss);
+    ss.form = CB_SIMULATE_P1_Q1;
+    ss.p1 = s.point.p1;
+    ss.q1 = s.point.q1;
+    cb_simulate_result sr;
+    cb_error err;
+    assert_int_equal(cb_simulate_run(f->m, &ss, &sr, &err), CB_OK);
+    assert_near(r.booster.ripple_pct, sr.q2_port_ripple_pct, 0.02 * sr.q2_port_ripple_pct, "port ripple");
+    assert_near(r.booster.mean, sr.q2, 2e-3 * sr.q2, "mean delivery");
+    assert_near(r.booster_line.ripple_pct, sr.q2_line_ripple_pct, 0.05 * sr.q2_line_ripple_pct,
+                "load-flow ripple after the line");
+    assert_near(r.booster_line_p2_ripple, sr.p2_ripple, 0.05 * sr.p2_ripple, "line pressure p-p");
+    assert_near(r.booster_line_p2, sr.p2, 2e-3 * sr.p2, "line pressure");
+    /* the estimate is kept, labelled, beside it */
+    assert_true(r.booster_estimate.ripple_pct > 0.0 && r.booster_estimate.ripple_pct < r.booster.ripple_pct);
+    cb_simulate_free(&sr);
+    cb_ripple_free(&r);
+
+    run_ok(f, &f->s, &r);
+    assert_int_equal(r.booster_source, CB_RIPPLE_SOURCE_ESTIMATE);
+    assert_int_equal(r.dynamic_status, CB_RIPPLE_DYNAMIC_UNSTABLE);
+    assert_true(r.floquet_multiplier > 1.0);
+    assert_non_null(strstr(r.dynamic_reason, "unstable"));
+    assert_near(r.booster.ripple_pct, r.booster_estimate.ripple_pct, 1e-12, "the estimate is used");
+    /* the same line and load for both machines: the intensifier's
+     * delivery gaps reach the load far more than the booster's */
+    assert_true(r.intensifier_line.ripple_pct > 10.0 * r.booster_line.ripple_pct);
+    cb_ripple_free(&r);
+}
+
 static void write_gives_the_three_tables(void **state)
 {
     fixture *f = *state;
@@ -300,7 +350,7 @@ static void write_gives_the_three_tables(void **state)
     assert_string_equal(rep.files[0], "ripple.csv");
     assert_string_equal(rep.files[1], "harmonics.csv");
     assert_string_equal(rep.files[2], "pv.csv");
-    const char *head[3] = {"time_ms,booster_q2_lpm,intensifier_q_lpm",
+    const char *head[3] = {"time_ms,booster_q2_lpm,intensifier_q_lpm,booster_estimate_q2_lpm,booster_line_q_lpm,intensifier_line_q_lpm",
                            "order,frequency_hz,q_amplitude_lpm,p_amplitude_bar",
                            "loop,piston,theta_deg,volume_cc,pressure_bar"};
     const size_t rows[3] = {r.n_samples, (size_t)r.orders,
@@ -344,6 +394,7 @@ int main(void)
         cmocka_unit_test(orders_and_window_settings_are_respected),
         cmocka_unit_test(point_ratio_gives_the_boosters_outlet_pressure),
         cmocka_unit_test(bad_settings_name_the_parameter),
+        cmocka_unit_test(booster_outlet_comes_from_the_dynamic_model),
         cmocka_unit_test(write_gives_the_three_tables),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

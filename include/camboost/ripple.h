@@ -136,7 +136,29 @@ typedef struct cb_ripple_settings {
                              default CB_RIPPLE_LINE_VOLUME_DEFAULT */
     double window;        /* s, time span of the series; 0: 3 intensifier cycles */
     cb_intensifier_spec intensifier; /* copied from the design by the defaults */
+    int dynamic;          /* 1 (default): the booster's outlet from the
+                             time-domain model (cb_simulate_run at the point,
+                             P1 held, the P2 line of line_volume into a load
+                             orifice); 0: the quasi-static estimate only */
 } cb_ripple_settings;
+
+/* Where the booster's outlet flow of the study comes from. */
+typedef enum cb_ripple_source {
+    CB_RIPPLE_SOURCE_DYNAMIC = 0,  /* the dynamic model's periodic state */
+    CB_RIPPLE_SOURCE_ESTIMATE = 1  /* the quasi-static point's commutation
+                                      relaxation (a labelled estimate) */
+} cb_ripple_source;
+
+/* How the dynamic model fared at the point. */
+typedef enum cb_ripple_dynamic_status {
+    CB_RIPPLE_DYNAMIC_OK = 0,       /* settled and stable: used */
+    CB_RIPPLE_DYNAMIC_UNSTABLE = 1, /* a periodic state, but unstable (Floquet
+                                       multiplier > 1): a real machine hunts
+                                       away from it; the estimate is used */
+    CB_RIPPLE_DYNAMIC_FAILED = 2,   /* did not run (a stall) or did not
+                                       settle: the estimate is used */
+    CB_RIPPLE_DYNAMIC_OFF = 3       /* settings.dynamic = 0 */
+} cb_ripple_dynamic_status;
 
 /* Defaults as above; the intensifier from d (NULL: the reference design). */
 void cb_ripple_settings_default(cb_ripple_settings *s, const cb_design *d);
@@ -147,6 +169,11 @@ typedef struct cb_ripple_sample {
                              intensifier stroke's precompression */
     double q_booster;     /* booster Q2, m3/s (linear between grid angles) */
     double q_intensifier; /* intensifier outlet flow, m3/s */
+    double q_booster_estimate; /* the quasi-static estimate of the booster's
+                             port flow, m3/s */
+    double q_booster_line;     /* booster flow into the load after the line */
+    double q_intensifier_line; /* intensifier flow into the same load after
+                                  the same line, m3/s */
 } cb_ripple_sample;
 
 /* The intensifier as resolved at the point. */
@@ -177,7 +204,28 @@ typedef struct cb_ripple_result {
     int pistons_times_lobes;    /* N_P N_L: commutations per revolution */
     double rotation_hz;         /* n = |omega| / 2 pi */
     double rotation_period;     /* 1 / n, s */
-    cb_ripple_stats booster;    /* of Q2 over the revolution's grid */
+    cb_ripple_stats booster;    /* of the booster's port flow Q2 over a
+                                   revolution, from booster_source */
+    int booster_source;         /* cb_ripple_source */
+    int dynamic_status;         /* cb_ripple_dynamic_status */
+    char dynamic_reason[256];   /* why the dynamic model was not used */
+    double floquet_multiplier;  /* of the dynamic periodic state (NaN: none) */
+    cb_ripple_stats booster_dynamic;  /* port flow of the dynamic periodic
+                                   state, when one was found (used or not) */
+    cb_ripple_stats booster_estimate; /* port flow of the quasi-static
+                                   commutation relaxation (labelled estimate) */
+    /* both machines into the same P2 line (line_volume, rigid, the oil at
+     * p2) ending in the same load orifice (sized to pass the booster's mean
+     * flow at its mean p2), each at its periodic steady state */
+    double load_area;           /* m2 */
+    cb_ripple_stats booster_line, intensifier_line; /* flow into the load */
+    double booster_line_p2, intensifier_line_p2;    /* Pa, mean line pressure */
+    double booster_line_p2_ripple, intensifier_line_p2_ripple; /* Pa p-p */
+    /* the booster's port flow over one revolution, uniform in time
+     * (n_revolution samples from t = 0), the series the harmonics and the
+     * samples are taken from */
+    size_t n_revolution;
+    double *q_revolution;
     int orders;                 /* harmonics[0..orders-1] = orders 1..orders */
     cb_harmonic *harmonics;     /* of the rotation frequency */
     int dominant;               /* order of the largest, 0: no ripple */

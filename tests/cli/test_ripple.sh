@@ -50,6 +50,7 @@ expect_usage_error() {
 
 # ---- the paper's point, JSON ------------------------------------------------
 run ripple --json --no-plots -o "$TMP/json"
+cp "$TMP/out" "$TMP/json.out"
 ok=1
 [ "$rc" -eq 0 ] || { note "json run: exit $rc ($err)"; ok=0; }
 [ -z "$err" ] || { note "json run: stderr not empty: $err"; ok=0; }
@@ -83,13 +84,26 @@ if awk -v b="$b" -v i="$i" -v dip="$dip" -v dom="$dom" -v bm="$bm" -v im="$im" '
         if (!(bm > 5 && bm < 6.13 && im > 5 && im < 6.13)) { print "means " bm ", " im; bad = 1 }
         exit bad }' >"$TMP.awk"; then done_case 1; else note "json values: $(<"$TMP.awk")"; done_case 0; fi
 
+# the booster's outlet: the time-domain model, which is unstable at the
+# paper's point on the reference, so the labelled estimate is used and said;
+# both machines into the same line and load
+ok=1
+grep -q '"booster_source": "estimate"' "$TMP/json.out" || { note "booster_source is not estimate"; ok=0; }
+grep -q '"dynamic_status": "unstable"' "$TMP/json.out" || { note "dynamic_status is not unstable"; ok=0; }
+grep -q '"dynamic_reason": ".*unstable' "$TMP/json.out" || { note "no dynamic_reason"; ok=0; }
+for k in booster_dynamic_ripple_pct booster_estimate_ripple_pct booster_line_ripple_pct \
+         intensifier_line_ripple_pct booster_line_p2_ripple_bar intensifier_line_p2_ripple_bar; do
+    grep -q "\"$k\": [0-9]" "$TMP/json.out" || { note "JSON lacks a number for $k"; ok=0; }
+done
+done_case $ok
+
 # ---- the files ----------------------------------------------------------------
 ok=1
 for f in ripple.csv harmonics.csv pv.csv; do
     [ -s "$TMP/json/$f" ] || { note "$f not written"; ok=0; }
     [ -e "$TMP/json/$f.partial" ] && { note "$f.partial left behind"; ok=0; }
 done
-[ "$(awk 'NR == 1' "$TMP/json/ripple.csv")" = "time_ms,booster_q2_lpm,intensifier_q_lpm" ] ||
+[ "$(awk 'NR == 1' "$TMP/json/ripple.csv")" = "time_ms,booster_q2_lpm,intensifier_q_lpm,booster_estimate_q2_lpm,booster_line_q_lpm,intensifier_line_q_lpm" ] ||
     { note "ripple.csv header: $(awk 'NR == 1' "$TMP/json/ripple.csv")"; ok=0; }
 [ "$(awk 'NR == 1' "$TMP/json/harmonics.csv")" = "order,frequency_hz,q_amplitude_lpm,p_amplitude_bar" ] ||
     { note "harmonics.csv header"; ok=0; }
@@ -99,10 +113,10 @@ grep -qiE '(^|,)-?(nan|inf)' "$TMP/json/ripple.csv" "$TMP/json/harmonics.csv" "$
     { note "a CSV holds nan/inf"; ok=0; }
 done_case $ok
 
-# ripple.csv: three columns, time from 0 rising evenly over the window; the
+# ripple.csv: six columns, time from 0 rising evenly over the window; the
 # booster flow positive, the intensifier's between 0 and its peak, reaching 0
 if awk -F, 'NR == 1 { next }
-        NF != 3 { print "row " NR " has " NF " fields"; bad = 1; exit }
+        NF != 6 { print "row " NR " has " NF " fields"; bad = 1; exit }
         NR == 2 { if ($1 + 0 != 0) { print "first time " $1; bad = 1 } t0 = $1 }
         NR == 3 { dt = $1 - t0 }
         NR > 2 && (($1 - prev) - dt > 1e-4 || dt - ($1 - prev) > 1e-4) { print "uneven time at row " NR; bad = 1; exit }
