@@ -50,7 +50,6 @@ expect_usage_error() {
 
 # ---- the paper's point, JSON ------------------------------------------------
 run ripple --json --no-plots -o "$TMP/json"
-cp "$TMP/out" "$TMP/json.out"
 ok=1
 [ "$rc" -eq 0 ] || { note "json run: exit $rc ($err)"; ok=0; }
 [ -z "$err" ] || { note "json run: stderr not empty: $err"; ok=0; }
@@ -88,12 +87,12 @@ if awk -v b="$b" -v i="$i" -v dip="$dip" -v dom="$dom" -v bm="$bm" -v im="$im" '
 # paper's point on the reference, so the labelled estimate is used and said;
 # both machines into the same line and load
 ok=1
-grep -q '"booster_source": "estimate"' "$TMP/json.out" || { note "booster_source is not estimate"; ok=0; }
-grep -q '"dynamic_status": "unstable"' "$TMP/json.out" || { note "dynamic_status is not unstable"; ok=0; }
-grep -q '"dynamic_reason": ".*unstable' "$TMP/json.out" || { note "no dynamic_reason"; ok=0; }
+grep -q '"booster_source": "estimate"' "$TMP.out" || { note "booster_source is not estimate"; ok=0; }
+grep -q '"dynamic_status": "unstable"' "$TMP.out" || { note "dynamic_status is not unstable"; ok=0; }
+grep -q '"dynamic_reason": ".*unstable' "$TMP.out" || { note "no dynamic_reason"; ok=0; }
 for k in booster_dynamic_ripple_pct booster_estimate_ripple_pct booster_line_ripple_pct \
          intensifier_line_ripple_pct booster_line_p2_ripple_bar intensifier_line_p2_ripple_bar; do
-    grep -q "\"$k\": [0-9]" "$TMP/json.out" || { note "JSON lacks a number for $k"; ok=0; }
+    grep -q "\"$k\": [0-9]" "$TMP.out" || { note "JSON lacks a number for $k"; ok=0; }
 done
 done_case $ok
 
