@@ -94,6 +94,7 @@ const cb_field_table *const *cb_field_tables(size_t *n)
         &cb_simulate_fields, &cb_simulate_sample_fields, &cb_simulate_chamber_fields,
         &cb_simulate_harmonic_fields,
         &cb_precompression_fields,
+        &cb_transient_sample_fields,
     };
     if (n)
         *n = sizeof tables / sizeof tables[0];

@@ -1166,3 +1166,221 @@ cb_status sim_line_response(const cb_fluid *fluid, double temp, double v,
         SUNContext_Free(&ctx);
     return st;
 }
+
+/* ---------------------------------------------------------------------- */
+/* Transients: start-up under a Q1 step, a load step                        */
+
+void cb_transient_settings_default(cb_transient_settings *s)
+{
+    memset(s, 0, sizeof *s);
+    cb_simulate_settings_default(&s->sim);
+    s->kind = CB_TRANSIENT_STARTUP;
+    s->duration = 1.0;
+    s->load_factor = 0.9;
+    s->start_speed = 0.0;
+    s->samples = 1000;
+}
+
+void cb_transient_free(cb_transient_result *r)
+{
+    if (!r)
+        return;
+    free(r->time);
+    free(r->speed);
+    free(r->p1);
+    free(r->p2);
+    free(r->p3);
+    free(r->q_load);
+    free(r->q_source1);
+    memset(r, 0, sizeof *r);
+}
+
+static cb_status transient_check(const cb_model *m, const cb_transient_settings *s, cb_error *err)
+{
+    cb_status st = cb_simulate_settings_check(m, &s->sim, err);
+    if (st != CB_OK)
+        return st;
+    if (s->kind != CB_TRANSIENT_STARTUP && s->kind != CB_TRANSIENT_LOAD_STEP)
+        return cb_error_set_param(err, CB_ERR_INPUT, "transient.kind", "transient: unknown kind %d", s->kind);
+    if (!(isfinite(s->duration) && s->duration >= 1e-3 && s->duration <= 60.0))
+        return cb_error_set_range(err, CB_ERR_RANGE, "transient.duration_s", s->duration, 1e-3, 60.0,
+                                  "transient.duration_s %g s is out of range [0.001, 60]", s->duration);
+    if (!(isfinite(s->load_factor) && s->load_factor >= 0.2 && s->load_factor <= 5.0))
+        return cb_error_set_range(err, CB_ERR_RANGE, "transient.load_factor", s->load_factor, 0.2, 5.0,
+                                  "transient.load_factor %g is out of range [0.2, 5]", s->load_factor);
+    if (s->samples < 10 || s->samples > 1000000)
+        return cb_error_set_range(err, CB_ERR_RANGE, "transient.samples", s->samples, 10, 1000000,
+                                  "transient.samples %d is out of range [10, 1000000]", s->samples);
+    if (!(isfinite(s->start_speed) && s->start_speed >= 0.0))
+        return cb_error_set_range(err, CB_ERR_RANGE, "transient.start_speed_rpm", s->start_speed / CB_RPM, 0.0,
+                                  1e5, "transient.start_speed_rpm %g must be >= 0 (0: 2 %% of the speed)",
+                                  s->start_speed / CB_RPM);
+    if (s->sim.load != CB_SIMULATE_LOAD_ORIFICE)
+        return cb_error_set_param(err, CB_ERR_INPUT, "simulate.load",
+                                  "transient: the load must be the orifice (a held p2 has no transient)");
+    if (s->kind == CB_TRANSIENT_STARTUP && s->sim.form != CB_SIMULATE_Q1_P2)
+        return cb_error_set_param(err, CB_ERR_INPUT, "simulate.form",
+                                  "transient start-up: give the bench form (--q1 --p2): a Q1 step");
+    return CB_OK;
+}
+
+static void transient_record(const sim_model *sm, cb_transient_result *r, double theta, const double *y,
+                             double *dy)
+{
+    sim_out o;
+    memset(&o, 0, sizeof o);
+    const int k = r->n++;
+    r->time[k] = y[sm->iacc + SIM_ACC_TIME];
+    r->speed[k] = y[sm->iw];
+    r->p1[k] = y[sm->ip1];
+    r->p2[k] = y[sm->ip2];
+    r->p3[k] = y[sm->ip3];
+    if (sim_rhs(sm, theta, y, dy, NULL, &o) == 0) {
+        r->q_load[k] = o.q_load;
+        r->q_source1[k] = o.q_src1;
+    } else {
+        r->q_load[k] = k ? r->q_load[k - 1] : 0.0;
+        r->q_source1[k] = k ? r->q_source1[k - 1] : 0.0;
+    }
+}
+
+cb_status cb_transient_run(const cb_model *m, const cb_transient_settings *s, cb_transient_result *r,
+                           cb_error *err)
+{
+    memset(r, 0, sizeof *r);
+    cb_status st = transient_check(m, s, err);
+    if (st != CB_OK)
+        return st;
+    /* the periodic state of the point: the load orifice, the speed, and
+     * (load step) the start */
+    cb_simulate_result pr;
+    st = cb_simulate_run(m, &s->sim, &pr, err);
+    if (st != CB_OK)
+        return st;
+    sim_model *sm = calloc(1, sizeof *sm);
+    const size_t cap = (size_t)s->samples + 2;
+    r->time = calloc(cap, sizeof *r->time);
+    r->speed = calloc(cap, sizeof *r->speed);
+    r->p1 = calloc(cap, sizeof *r->p1);
+    r->p2 = calloc(cap, sizeof *r->p2);
+    r->p3 = calloc(cap, sizeof *r->p3);
+    r->q_load = calloc(cap, sizeof *r->q_load);
+    r->q_source1 = calloc(cap, sizeof *r->q_source1);
+    double *y = NULL, *dy = NULL;
+    sim_run run;
+    memset(&run, 0, sizeof run);
+    int have_sm = 0;
+    if (!sm || !r->time || !r->speed || !r->p1 || !r->p2 || !r->p3 || !r->q_load || !r->q_source1) {
+        st = cb_error_set(err, CB_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    st = sim_setup(sm, m, &s->sim, err);
+    if (st != CB_OK)
+        goto done;
+    have_sm = 1;
+    y = calloc((size_t)sm->n, sizeof *y);
+    dy = calloc((size_t)sm->n, sizeof *dy);
+    if (!y || !dy) {
+        st = cb_error_set(err, CB_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    const double w_ref = pr.start.omega;
+    r->kind = s->kind;
+    r->load_area0 = pr.load_area;
+    r->load_area1 = s->kind == CB_TRANSIENT_LOAD_STEP ? pr.load_area * s->load_factor : pr.load_area;
+    sm->load_area = r->load_area1;
+    for (int ch = 0; ch < 2; ch++)
+        sm->g_lossless[ch] = sm->area[ch] * sm->drho_max * w_ref / (0.01 * CB_BAR);
+    if (s->kind == CB_TRANSIENT_STARTUP) {
+        const double w0 = s->start_speed > 0.0 ? s->start_speed : 0.02 * w_ref;
+        sm->w_floor = 0.25 * w0;
+        for (int i = 0; i < sm->np; i++)
+            y[sm->ih + i] = y[sm->ifo + i] = s->sim.p3;
+        y[sm->ip1] = y[sm->ip2] = y[sm->ip3] = s->sim.p3;
+        y[sm->iw] = w0;
+    } else {
+        sm->w_floor = 0.02 * w_ref;
+        /* the periodic state at block angle 0 (the record's first sample) */
+        for (int i = 0; i < sm->np; i++) {
+            y[sm->ih + i] = pr.p_head[i];
+            y[sm->ifo + i] = pr.p_foot[i];
+        }
+        y[sm->ip1] = pr.p_line1[0];
+        y[sm->ip2] = pr.p_line2[0];
+        y[sm->ip3] = pr.p_line3[0];
+        y[sm->iw] = pr.speed[0];
+    }
+    st = run_create(&run, sm, w_ref, err);
+    if (st != CB_OK)
+        goto done;
+    const double dt_s = s->duration / s->samples;
+    double theta = 0.0;
+    transient_record(sm, r, theta, y, dy);
+    while (y[sm->iacc + SIM_ACC_TIME] < s->duration && (size_t)r->n < cap) {
+        const double w = fmax(y[sm->iw], sm->w_floor);
+        const double dth = fmin(fmax(w * dt_s, 0.01 * CB_DEG), 2.0 * CB_DEG);
+        st = integrate(&run, y, theta, theta + dth, NULL, err);
+        if (st != CB_OK)
+            goto done;
+        theta += dth;
+        if (y[sm->iacc + SIM_ACC_TIME] >= r->n * dt_s - 1e-12 || y[sm->iacc + SIM_ACC_TIME] >= s->duration)
+            transient_record(sm, r, theta, y, dy);
+    }
+    /* summary: the start, the last revolution's means, the 63 % time */
+    r->speed0 = r->speed[0];
+    r->p2_0 = r->p2[0];
+    {
+        const double t_end = r->time[r->n - 1];
+        const double t_rev = 2.0 * M_PI / fmax(r->speed[r->n - 1], 1e-9);
+        double sw = 0.0, sp = 0.0;
+        int cnt = 0;
+        for (int k = 0; k < r->n; k++)
+            if (r->time[k] >= t_end - t_rev) {
+                sw += r->speed[k];
+                sp += r->p2[k];
+                cnt++;
+            }
+        r->speed_end = sw / cnt;
+        r->p2_end = sp / cnt;
+        r->p2_time_constant = NAN;
+        const double target = r->p2_0 + (1.0 - exp(-1.0)) * (r->p2_end - r->p2_0);
+        for (int k = 1; k < r->n; k++) {
+            const double a = r->p2[k - 1] - target, b = r->p2[k] - target;
+            if ((a < 0.0) != (b < 0.0) || b == 0.0) {
+                const double f = a == b ? 0.0 : a / (a - b);
+                r->p2_time_constant = r->time[k - 1] + f * (r->time[k] - r->time[k - 1]);
+                break;
+            }
+        }
+        /* a flow source Q2 into the P2 line (and the P1 line seen through
+         * the ratio, unless P1 is held) draining through the load orifice,
+         * linearised at the end state: tau = C 2 p2 / Q2 */
+        const double ratio = sm->area[CB_HEAD] / sm->area[CB_FOOT];
+        const double k2 = sm->line_k * (sm->k0 + sm->kslope * r->p2_end);
+        double c = s->sim.line_volume[1] / k2;
+        if (!sm->held[1])
+            c += s->sim.line_volume[0] / (sm->line_k * (sm->k0 + sm->kslope * r->p1[r->n - 1])) /
+                 (ratio * ratio);
+        if (s->kind == CB_TRANSIENT_LOAD_STEP && fabs(1.0 - s->load_factor) > 1e-9 &&
+            fabs(r->p2_end - r->p2_0) > 0.0) {
+            /* the conductance that holds the new p2: the load's and the
+             * machine's own delivery slope (eq. 13: Q2 falls as p2 rises),
+             * from the step's static gain: at t = 0+ the load passes
+             * f Q0, the imbalance (1 - f) Q0 is taken up by dp2 */
+            r->p2_tau_linear = c * (r->p2_end - r->p2_0) / ((1.0 - s->load_factor) * pr.q2);
+        } else {
+            r->p2_tau_linear = c * 2.0 * r->p2_end / pr.q2;
+        }
+    }
+done:
+    run_free(&run);
+    if (have_sm)
+        sim_teardown(sm);
+    free(sm);
+    free(y);
+    free(dy);
+    cb_simulate_free(&pr);
+    if (st != CB_OK)
+        cb_transient_free(r);
+    return st;
+}

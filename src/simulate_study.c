@@ -313,3 +313,85 @@ cb_status cb_precompression_write(const cb_precompression_result *r, const char 
         return cb_error_set(err, CB_ERR_NOMEM, "precompression: picture script too long");
     return plot_render_report(dir, "precompression", 1200, 900, body, "precompression", rep, err);
 }
+
+/* ---- transients ------------------------------------------------------------------- */
+
+typedef struct transient_row {
+    double time, speed, p1, p2, p3, q_load, q_source1;
+} transient_row;
+
+#define TR(member, nm, un, sc, fmt, desc) CB_F_REAL(transient_row, member, nm, un, sc, fmt, 0, desc)
+
+static const cb_field transient_fields[] = {
+    TR(time, "time_s", "s", 1.0, "%.6f", "time from the step"),
+    TR(speed, "speed_rpm", "rpm", CB_RPM, "%.4f", "block speed"),
+    TR(p1, "p1_bar", "bar", CB_BAR, "%.4f", "P1 line pressure"),
+    TR(p2, "p2_bar", "bar", CB_BAR, "%.4f", "P2 line pressure"),
+    TR(p3, "p3_bar", "bar", CB_BAR, "%.4f", "P3 line pressure"),
+    TR(q_load, "q_load_lpm", "L/min", CB_LPM, "%.5f", "flow into the load after the P2 line"),
+    TR(q_source1, "q_source1_lpm", "L/min", CB_LPM, "%.5f", "flow from the P1 source"),
+};
+
+const cb_field_table cb_transient_sample_fields = {
+    .name = "transient_sample",
+    .description = "one sample of a transient (transient.csv, camboost simulate --transient)",
+    .fields = transient_fields,
+    .n = CB_F_COUNT(transient_fields),
+    .record_size = sizeof(transient_row),
+};
+
+cb_status cb_transient_write(const cb_transient_result *r, const char *dir,
+                             const cb_write_options *o, cb_write_report *rep,
+                             cb_error *err)
+{
+    cb_write_options def;
+    if (!o) {
+        cb_write_options_default(&def);
+        o = &def;
+    }
+    cb_write_report local;
+    if (!rep)
+        rep = &local;
+    memset(rep, 0, sizeof *rep);
+    if (!r || !r->time || r->n < 2)
+        return cb_error_set(err, CB_ERR_INPUT, "transient: no result to write (run cb_transient_run first)");
+    transient_row *rows = calloc((size_t)r->n, sizeof *rows);
+    if (!rows)
+        return cb_error_set(err, CB_ERR_NOMEM, "transient: out of memory");
+    for (int k = 0; k < r->n; k++)
+        rows[k] = (transient_row){r->time[k], r->speed[k], r->p1[k], r->p2[k], r->p3[k], r->q_load[k],
+                                  r->q_source1[k]};
+    cb_status st = cb_mkdir(dir, err);
+    if (st == CB_OK)
+        st = cb_table_file_write(dir, "transient.csv", &cb_transient_sample_fields, rows, (size_t)r->n, rep, err);
+    free(rows);
+    if (st != CB_OK || !o->plots)
+        return st;
+    rep->images = 1;
+    char tau[160] = "";
+    if (isfinite(r->p2_time_constant))
+        snprintf(tau, sizeof tau, "p_2 reaches 63 %% of its change in %.1f ms (linearised estimate %.1f ms)",
+                 r->p2_time_constant / CB_MS, r->p2_tau_linear / CB_MS);
+    char body[3000];
+    const int k = snprintf(
+        body, sizeof body,
+        "set datafile separator ','\n"
+        "set multiplot layout 2,1 title \"%s: load orifice %.3f -> %.3f mm^2\" font ',13'\n"
+        "set xlabel 'time [s]'\n"
+        "set grid\n"
+        "set key bottom right box opaque\n"
+        "set title 'block speed: %.1f -> %.1f rpm'\n"
+        "set ylabel 'speed [rpm]'\n"
+        "plot 'transient.csv' skip 1 using 1:2 with lines lw 2 lc rgb '#0072b2' title 'speed'\n"
+        "set title \"line pressures: p_2 %.1f -> %.1f bar. %s\"\n"
+        "set ylabel 'pressure [bar]'\n"
+        "plot 'transient.csv' skip 1 using 1:4 with lines lw 2 lc rgb '#d55e00' title 'p_2', "
+        "'' skip 1 using 1:3 with lines lw 1.5 lc rgb '#009e73' title 'p_1'\n"
+        "unset multiplot\n",
+        r->kind == CB_TRANSIENT_STARTUP ? "Start-up from rest under a Q1 step" : "Load step",
+        r->load_area0 / CB_MM2, r->load_area1 / CB_MM2, r->speed0 / CB_RPM, r->speed_end / CB_RPM,
+        r->p2_0 / CB_BAR, r->p2_end / CB_BAR, tau);
+    if (k < 0 || (size_t)k >= sizeof body)
+        return cb_error_set(err, CB_ERR_NOMEM, "transient: picture script too long");
+    return plot_render_report(dir, "transient", 1100, 850, body, "transient", rep, err);
+}

@@ -336,6 +336,70 @@ cb_status cb_precompression_write(const cb_precompression_result *r, const char 
                                   const cb_write_options *o, cb_write_report *rep,
                                   cb_error *err);
 
+/* ---- transients (docs/model.md §13.12) ------------------------------------
+ * The same model integrated in time from a given start instead of to its
+ * periodic state:
+ *  - start-up: every chamber and line at p3 and the rotor nearly at rest
+ *    (start_speed) when the Q1 source is switched on at t = 0 (form Q1_P2,
+ *    the load orifice of the periodic state of the settings' point);
+ *  - load step: from the periodic state of the settings' point, the load
+ *    orifice area multiplied by load_factor at t = 0.
+ * The block angle stays the independent variable, so the rotor cannot start
+ * from exactly zero speed: start-up begins at start_speed (default 2 % of
+ * the quasi-static speed), and a run in which the rotor stalls ends with
+ * CB_ERR_NOT_CONVERGED. */
+typedef enum cb_transient_kind {
+    CB_TRANSIENT_STARTUP = 0,
+    CB_TRANSIENT_LOAD_STEP = 1
+} cb_transient_kind;
+
+typedef struct cb_transient_settings {
+    cb_simulate_settings sim; /* the point (form Q1_P2 for start-up) */
+    int kind;                 /* cb_transient_kind */
+    double duration;          /* s (1) */
+    double load_factor;       /* load step: new / old load area (0.9) */
+    double start_speed;       /* rad/s, start-up; 0 = 2 % of the
+                                 quasi-static speed */
+    int samples;              /* samples over the duration (1000) */
+} cb_transient_settings;
+
+void cb_transient_settings_default(cb_transient_settings *s);
+
+typedef struct cb_transient_result {
+    int kind;
+    int n;                    /* samples */
+    double *time;             /* s from the step */
+    double *speed;            /* rad/s */
+    double *p1, *p2, *p3;     /* Pa, line pressures */
+    double *q_load;           /* m3/s into the load */
+    double *q_source1;        /* m3/s from the P1 source */
+    double load_area0, load_area1; /* m2, before and after the step */
+    double speed0, speed_end; /* rad/s at the start and the end (means of the
+                                 last revolution for the end) */
+    double p2_0, p2_end;      /* Pa, the same for p2 */
+    double p2_time_constant;  /* s, time for p2 to cover 63.2 % of its
+                                 change (NaN if it did not) */
+    double p2_tau_linear;     /* s, the first-order estimate C / G of the P2
+                                 node: C = (V2 + V1/r^2)/K (the P1 line seen
+                                 through the ratio r, unless P1 is held), G
+                                 for a load step the conductance of the load
+                                 and of the machine's delivery together, from
+                                 the step's static gain (1 - f) Q0 / dp2;
+                                 for start-up the load's alone, Q2 / (2 p2) */
+} cb_transient_result;
+
+/* Run the transient; the caller frees r with cb_transient_free. */
+cb_status cb_transient_run(const cb_model *m, const cb_transient_settings *s,
+                           cb_transient_result *r, cb_error *err);
+void cb_transient_free(cb_transient_result *r);
+
+/* DIR/transient.csv (field table "transient_sample": time, speed, line
+ * pressures, load and source flows) and with o->plots the picture
+ * transient (speed and p2 against time). */
+cb_status cb_transient_write(const cb_transient_result *r, const char *dir,
+                             const cb_write_options *o, cb_write_report *rep,
+                             cb_error *err);
+
 CB_END_DECLS
 
 #endif

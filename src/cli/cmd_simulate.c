@@ -18,7 +18,9 @@ static const char simulate_help[] =
     "                         [--load orifice|pressure] [--revolutions N]\n"
     "                         [--lossless] [--step DEG] [-o DIR] [--json] [--no-plots]\n"
     "       camboost simulate --precompression [--vary KEY=V1,V2,...] [--q1 LPM --p2 BAR]\n"
-    "                         [options above]\n\n"
+    "                         [options above]\n"
+    "       camboost simulate --transient startup|load-step [--duration S]\n"
+    "                         [--load-factor F] [--q1 LPM --p2 BAR] [options above]\n\n"
     "The chamber-resolved time-domain model: the pressure of every chamber, of the\n"
     "three port lines and the speed of the free rotor integrated through the valve\n"
     "timing (SUNDIALS CVODES), to the periodic steady state (Newton shooting from\n"
@@ -50,7 +52,14 @@ static const char simulate_help[] =
     "                      precompression.csv and the picture precompression\n"
     "  --vary KEY=V1,V2,.. with --precompression: sweep one design key instead\n"
     "                      ([distributor] unless KEY is section.key), on top of\n"
-    "                      the design file\n\n"
+    "                      the design file\n"
+    "  --transient startup|load-step  integrate in time instead: start-up from\n"
+    "                      (near) rest under a Q1 step (every pressure at p3),\n"
+    "                      or a step of the load orifice area from the periodic\n"
+    "                      state; -o default out/transient: transient.csv and\n"
+    "                      the picture transient (speed and p2 against time)\n"
+    "  --duration S        transient length, seconds (default 1)\n"
+    "  --load-factor F     load step: new / old load orifice area (default 0.9)\n\n"
     "Pressures are gauge. Exit 0 on success, 1 if the model does not run or a file\n"
     "cannot be written, 2 bad input.\n";
 
@@ -62,11 +71,31 @@ static const char *const params[][2] = {
 };
 #define N_PARAMS (sizeof params / sizeof params[0])
 
+static const char *const transient_params[][2] = {
+    {"transient.duration_s", "--duration"}, {"transient.load_factor", "--load-factor"},
+    {"simulate.q1_lpm", "--q1"},            {"simulate.p2_bar", "--p2"},
+    {"simulate.p1_bar", "--p1"},            {"simulate.form", "--p1"},
+    {"simulate.load", "--load"},
+};
+#define N_TPARAMS (sizeof transient_params / sizeof transient_params[0])
+
 static int fail(const cb_error *err)
 {
     const int usage = err->status == CB_ERR_RANGE || err->status == CB_ERR_INPUT ||
                       err->status == CB_ERR_UNKNOWN_KEY;
     return cli_fail_err_map(usage ? CLI_USAGE : CLI_FAIL, err, params, N_PARAMS);
+}
+
+static int parse_transient(const char *opt, const char *text, void *target)
+{
+    int *k = target;
+    if (strcmp(text, "startup") == 0)
+        *k = 1 + CB_TRANSIENT_STARTUP;
+    else if (strcmp(text, "load-step") == 0)
+        *k = 1 + CB_TRANSIENT_LOAD_STEP;
+    else
+        return cli_fail(CLI_USAGE, "%s %s: not startup or load-step", opt, text);
+    return CLI_OK;
 }
 
 static int parse_load(const char *opt, const char *text, void *target)
@@ -84,6 +113,8 @@ static int parse_load(const char *opt, const char *text, void *target)
 typedef struct simulate_opts {
     const char *design, *outdir, *vary;
     int have_p1, have_p2, have_q1, have_outdir, json, no_plots, lossless, precompression;
+    int transient, have_duration, have_factor;
+    double duration, load_factor;
     double step_deg;
     cb_simulate_settings s;
 } simulate_opts;
@@ -105,6 +136,9 @@ static int parse_simulate(int argc, char **argv, simulate_opts *o)
         {"--output", "-o", CLI_TEXT, &o->outdir, .seen = &o->have_outdir},
         {"--precompression", NULL, CLI_FLAG, &o->precompression},
         {"--vary", NULL, CLI_TEXT, &o->vary},
+        {"--transient", NULL, CLI_CUSTOM, &o->transient, .parse = parse_transient},
+        {"--duration", NULL, CLI_REAL, &o->duration, -1e9, 1e9, 1.0, 0, &o->have_duration},
+        {"--load-factor", NULL, CLI_REAL, &o->load_factor, -1e9, 1e9, 1.0, 0, &o->have_factor},
         {"--line-volume", NULL, CLI_REAL, &s->line_volume[1], -1e9, 1e9, CB_LITRE},
         {"--load", NULL, CLI_CUSTOM, &s->load, .parse = parse_load},
         {"--revolutions", NULL, CLI_INT, &s->revolutions, -1e9, 1e9},
@@ -122,6 +156,14 @@ static int parse_simulate(int argc, char **argv, simulate_opts *o)
         return cli_fail(CLI_USAGE, "simulate: --vary goes with --precompression");
     if (o->precompression && !o->have_outdir)
         o->outdir = "out/precompression";
+    if (o->transient && o->precompression)
+        return cli_fail(CLI_USAGE, "simulate: --transient and --precompression are two studies: give one");
+    if ((o->have_duration || o->have_factor) && !o->transient)
+        return cli_fail(CLI_USAGE, "simulate: --duration and --load-factor go with --transient");
+    if (o->transient && !o->have_outdir)
+        o->outdir = "out/transient";
+    if (o->transient && !o->have_q1 && !o->have_p1 && !o->have_p2)
+        return CLI_OK; /* the default point */
     if (o->precompression && !o->have_q1 && !o->have_p1 && !o->have_p2)
         return CLI_OK; /* the study's default point */
     if (!o->have_q1 || o->have_p1 == o->have_p2)
@@ -156,6 +198,76 @@ static int report(const simulate_opts *o, const cb_simulate_result *r, const cb_
     return cb_text_write(stdout, t, r, 2, &err) == CB_OK && fflush(stdout) == 0
                ? CLI_OK
                : cli_fail(CLI_FAIL, "stdout: write failed");
+}
+
+static int transient(const simulate_opts *o)
+{
+    cb_transient_settings ts;
+    cb_transient_settings_default(&ts);
+    ts.sim = o->s;
+    ts.kind = o->transient - 1;
+    if (o->have_duration)
+        ts.duration = o->duration;
+    if (o->have_factor)
+        ts.load_factor = o->load_factor;
+    cb_design d;
+    cb_model *m;
+    int rc = cli_load_model(o->design, o->step_deg, &d, &m);
+    if (rc != CLI_OK)
+        return rc;
+    cb_error err;
+    cb_transient_result r;
+    cb_write_options wo = {.plots = !o->no_plots};
+    cb_write_report rep;
+    memset(&rep, 0, sizeof rep);
+    if (cb_transient_run(m, &ts, &r, &err) != CB_OK) {
+        cb_model_free(m);
+        return err.param[0] ? cli_fail_err_map(CLI_USAGE, &err, transient_params, N_TPARAMS) : fail(&err);
+    }
+    cb_model_free(m);
+    if ((rc = cli_lock_dir(o->outdir)) != CLI_OK)
+        ; /* another run writes there (reported) */
+    else if (cb_transient_write(&r, o->outdir, &wo, &rep, &err) != CB_OK)
+        rc = fail(&err);
+    else
+        cli_warn_report(&rep);
+    if (rc == CLI_OK && o->json) {
+        cb_json *j = cb_json_new();
+        const char *files[CB_WRITE_MAX_FILES];
+        for (size_t i = 0; i < rep.nfiles; i++)
+            files[i] = rep.files[i];
+        cb_status st = j ? CB_OK : CB_ERR_NOMEM;
+        if (st == CB_OK &&
+            (cb_json_add_text(j, "transient", ts.kind == CB_TRANSIENT_STARTUP ? "startup" : "load-step") != CB_OK ||
+             cb_json_add_real(j, "duration_s", r.time[r.n - 1]) != CB_OK ||
+             cb_json_add_real(j, "speed_start_rpm", r.speed0 / CB_RPM) != CB_OK ||
+             cb_json_add_real(j, "speed_end_rpm", r.speed_end / CB_RPM) != CB_OK ||
+             cb_json_add_real(j, "p2_start_bar", r.p2_0 / CB_BAR) != CB_OK ||
+             cb_json_add_real(j, "p2_end_bar", r.p2_end / CB_BAR) != CB_OK ||
+             cb_json_add_real(j, "p2_time_constant_ms", r.p2_time_constant / CB_MS) != CB_OK ||
+             cb_json_add_real(j, "p2_tau_linear_ms", r.p2_tau_linear / CB_MS) != CB_OK ||
+             cb_json_add_real(j, "load_area_before_mm2", r.load_area0 / CB_MM2) != CB_OK ||
+             cb_json_add_real(j, "load_area_after_mm2", r.load_area1 / CB_MM2) != CB_OK ||
+             cb_json_add_int(j, "samples", r.n) != CB_OK ||
+             cb_json_add_text(j, "output_dir", o->outdir) != CB_OK ||
+             cb_json_add_texts(j, "files", files, rep.nfiles) != CB_OK))
+            st = CB_ERR_NOMEM;
+        if (st == CB_OK)
+            st = cb_json_write(stdout, j, &err);
+        cb_json_free(j);
+        if (st != CB_OK)
+            rc = cli_fail(CLI_FAIL, "stdout: JSON output failed");
+    } else if (rc == CLI_OK) {
+        printf("transient %s, design %s: speed %.1f -> %.1f rpm, p2 %.1f -> %.1f bar over %.3f s "
+               "(p2 63 %% in %.1f ms, linearised %.1f ms); wrote %zu files in %s\n",
+               ts.kind == CB_TRANSIENT_STARTUP ? "startup" : "load-step", d.name, r.speed0 / CB_RPM,
+               r.speed_end / CB_RPM, r.p2_0 / CB_BAR, r.p2_end / CB_BAR, r.time[r.n - 1],
+               r.p2_time_constant / CB_MS, r.p2_tau_linear / CB_MS, rep.nfiles, o->outdir);
+        if (fflush(stdout) != 0)
+            rc = cli_fail(CLI_FAIL, "stdout: write failed");
+    }
+    cb_transient_free(&r);
+    return rc;
 }
 
 static int precompression(const simulate_opts *o)
@@ -239,6 +351,8 @@ int cmd_simulate(int argc, char **argv)
         return rc;
     if (o.precompression)
         return precompression(&o);
+    if (o.transient)
+        return transient(&o);
     cb_design d;
     cb_model *m;
     if ((rc = cli_load_model(o.design, o.step_deg, &d, &m)) != CLI_OK)

@@ -122,4 +122,20 @@ expect_usage_error "--vary without values" "--vary"
 run simulate --precompression --vary nosuchkey_deg=1,2 -o "$TMP/pcbad" --no-plots
 expect_usage_error "--vary with an unknown key" "nosuchkey_deg"
 
+# transients: a load step at a stable point, CSV of speed and p2 against time
+run simulate --transient load-step --q1 40 --p2 400 --duration 0.3 -o "$TMP/tr" --json --no-plots
+ok=1
+[ "$rc" -eq 0 ] || { note "transient: exit $rc: $err"; ok=0; }
+for k in speed_start_rpm speed_end_rpm p2_start_bar p2_end_bar p2_time_constant_ms p2_tau_linear_ms; do
+    grep -q "\"$k\"" "$TMP/out" || { note "transient JSON lacks $k"; ok=0; }
+done
+[ "$(awk 'NR == 1' "$TMP/tr/transient.csv")" = "time_s,speed_rpm,p1_bar,p2_bar,p3_bar,q_load_lpm,q_source1_lpm" ] ||
+    { note "transient.csv header: $(awk 'NR == 1' "$TMP/tr/transient.csv")"; ok=0; }
+[ "$(wc -l < "$TMP/tr/transient.csv")" -gt 100 ] || { note "transient.csv too short"; ok=0; }
+done_case $ok
+run simulate --transient sideways -o "$TMP/trbad"
+expect_usage_error "--transient with an unknown kind" "--transient"
+run simulate --duration 1 --q1 20 --p2 550 -o "$TMP/trbad"
+expect_usage_error "--duration without --transient" "--duration"
+
 cli_test_finish
