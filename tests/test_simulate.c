@@ -7,6 +7,15 @@
  *  - a trapped chamber (lands wider than the orifice, no notch) compressed
  *    or expanded by its piston alone follows the bulk-modulus law of the
  *    oil, (K0 + m p) V^m = const for K = K0 + m p;
+ *  - the valve timing keys: at their defaults the reference results are
+ *    today's; the edge keys and land_overlap_deg describe one valve plate;
+ *    a P2 slot that opens after the dead centre precompresses the foot
+ *    chamber by the bulk-modulus law; precompression and a V notch lower
+ *    the P2 port flow ripple;
+ *  - the precompression study: a later P2 opening raises the overshoot and
+ *    lowers the port ripple; bad cases are refused before any run;
+ *  - transients: a small load step is the first-order lag C / G of the P2
+ *    node; a start-up from rest settles at the periodic state;
  *  - the lossless machine with very stiff oil is the ideal transformer
  *    (p2 = p3 + r (p1 - p3), Q2 = Q1 / r) and delivers without kinematic
  *    ripple;
@@ -213,6 +222,272 @@ static void test_trapped_chamber_follows_the_bulk_modulus_law(void **state)
     assert_true(swing > 10.0 * CB_BAR);
     cb_simulate_free(&r);
     cb_model_free(m);
+}
+
+/* ---- valve timing keys -------------------------------------------------- */
+
+static void test_default_timing_keeps_the_reference_results(void **state)
+{
+    (void)state;
+    /* recorded on the reference before the timing keys existed (the port
+     * geometry was then written twice, in model.c and simulate_setup.c):
+     * the quasi-static point is computed from the same tables bit for bit;
+     * the periodic state within its settling tolerance */
+    cb_simulate_settings s;
+    cb_simulate_settings_default(&s);
+    cb_simulate_result r;
+    run(ref_model, &s, &r);
+    assert_int_equal(r.start_dead_centre_timing, 0);
+    assert_near(r.start.p1 / CB_BAR, 232.3996277, 1e-6, "quasi-static p1");
+    assert_near(r.start.q2 / CB_LPM, 5.641521992, 1e-8, "quasi-static Q2");
+    assert_near(r.p1 / CB_BAR, 232.9112932, 0.05, "p1");
+    assert_near(r.q2 / CB_LPM, 5.641725588, 1e-3, "Q2");
+    assert_near(r.q2_port_ripple_pct, 58.83, 0.5, "P2 port ripple");
+    assert_near(r.max_chamber_pressure / CB_BAR, 551.56, 0.1, "max chamber pressure");
+    cb_simulate_free(&r);
+}
+
+static void test_edge_keys_describe_the_land_overlap(void **state)
+{
+    (void)state;
+    /* lands 2 deg wider than the orifice, said once by land_overlap_deg and
+     * once edge by edge (every slot opens 1 deg late and closes 1 deg
+     * early): one valve plate, so one port table and one periodic state */
+    cb_model *a = model_from("[distributor]\nland_overlap_deg = 2\nnotch_area_mm2 = 0\n");
+    cb_model *b = model_from("[distributor]\nnotch_area_mm2 = 0\n"
+                             "p1_head_open_deg = 1\np1_head_close_deg = -1\n"
+                             "p3_head_open_deg = 1\np3_head_close_deg = -1\n"
+                             "p3_foot_open_deg = 1\np3_foot_close_deg = -1\n"
+                             "p2_foot_open_deg = 1\np2_foot_close_deg = -1\n");
+    int trapped = 0;
+    for (int c = 0; c < 2; c++)
+        for (int k = 0; k < a->steps; k++) {
+            assert_int_equal(a->port[c][k], b->port[c][k]);
+            assert_near(b->area[c][k], a->area[c][k], 1e-12 * CB_MM2, "open area");
+            trapped += a->area[c][k] == 0.0;
+        }
+    assert_true(trapped >= 4); /* 2 deg closed around each dead centre */
+    cb_simulate_settings s;
+    cb_simulate_settings_default(&s);
+    s.losses = 0;
+    cb_simulate_result ra, rb;
+    run(a, &s, &ra);
+    run(b, &s, &rb);
+    assert_near(rb.p1, ra.p1, 1e-6 * ra.p1, "p1");
+    assert_near(rb.max_chamber_pressure, ra.max_chamber_pressure, 1e-5 * ra.max_chamber_pressure,
+                "overshoot");
+    cb_simulate_free(&ra);
+    cb_simulate_free(&rb);
+    cb_model_free(a);
+    cb_model_free(b);
+}
+
+static void test_delayed_p2_opening_precompresses_the_foot_chamber(void **state)
+{
+    (void)state;
+    /* P2 opens 4 deg after the outer dead centre, no constant notch: the
+     * foot chamber, closed to P3 at the dead centre, is squeezed by its
+     * piston for 4 deg before it meets p2. */
+    cb_model *m = model_from("[distributor]\nnotch_area_mm2 = 0\np2_foot_open_deg = 4\n");
+    cb_simulate_settings s;
+    cb_simulate_settings_default(&s);
+    s.losses = 0; /* no ring leakage out of the closed chamber */
+    s.samples = 7200;
+    cb_simulate_result r;
+    run(m, &s, &r);
+    cb_fluid fl;
+    assert_int_equal(cb_fluid_from_design(&fl, cb_model_design(m), NULL), CB_OK);
+    int runs = 0;
+    double swing = 0.0;
+    check_trapped(&r, r.p_foot, r.v_foot, r.port_foot, fl.p.bulk_modulus0_pa, fl.p.bulk_modulus_slope,
+                  &runs, &swing);
+    /* once per foot chamber and lobe, and a compression (the pressure at
+     * the end of each trapped phase above the one at its start) */
+    assert_true(runs >= 3 * 4 - 1);
+    assert_true(swing > 5.0 * CB_BAR);
+    int rising = 0;
+    const int np = r.pistons;
+    for (int k = 1; k < r.samples; k++)
+        for (int i = 0; i < np; i++)
+            if (r.port_foot[k * np + i] == 2 && r.port_foot[(k - 1) * np + i] == 0)
+                rising += r.p_foot[(k - 1) * np + i] > s.p3 + 0.5 * swing;
+    assert_true(rising >= 3 * 4 - 1);
+    cb_simulate_free(&r);
+    cb_model_free(m);
+}
+
+static double port_ripple(const char *ini, int *dead_centre_start)
+{
+    cb_model *m = model_from(ini);
+    cb_simulate_settings s;
+    cb_simulate_settings_default(&s);
+    cb_simulate_result r;
+    run(m, &s, &r);
+    const double x = r.q2_port_ripple_pct;
+    *dead_centre_start = r.start_dead_centre_timing;
+    cb_simulate_free(&r);
+    cb_model_free(m);
+    return x;
+}
+
+static void test_precompression_and_a_v_notch_calm_the_p2_port(void **state)
+{
+    (void)state;
+    /* the designer's remedies for the flow reversal at each P2 opening
+     * (a foot chamber at p3 meeting p2): precompress before the port opens,
+     * then open it through a V notch whose passage grows with the
+     * overlap. Each lowers the peak-to-peak P2 port flow (measured 58.8 %,
+     * 46.3 %, 34.5 %). */
+    int dc[3];
+    const double plain = port_ripple("[distributor]\n", &dc[0]);
+    const double pre = port_ripple("[distributor]\nnotch_area_mm2 = 0\np2_foot_open_deg = 4\n", &dc[1]);
+    const double notch = port_ripple("[distributor]\nnotch_area_mm2 = 0\np2_foot_open_deg = 4\n"
+                                     "notch_length_deg = 4\nnotch_shape = v\n", &dc[2]);
+    /* a trapped chamber locks the (incompressible) quasi-static model: that
+     * run starts from the point of the dead-centre timing */
+    assert_int_equal(dc[0], 0);
+    assert_int_equal(dc[1], 1);
+    assert_true(pre < plain - 5.0);
+    assert_true(notch < pre - 5.0);
+    /* the V notch's passage grows with the reach: it opens where the
+     * notch tip meets the orifice, 4 deg before the slot itself */
+    cb_model *m = model_from("[distributor]\nnotch_area_mm2 = 0\np2_foot_open_deg = 4\n"
+                             "notch_length_deg = 4\n");
+    double prev = 0.0;
+    const int k_odc = (int)lround(0.5 * m->t->period / m->t->dpsi);
+    for (int k = k_odc + 1; k <= k_odc + 4; k++) {
+        assert_int_equal(m->port[CB_FOOT][k], 2);
+        assert_true(m->area[CB_FOOT][k] > prev);
+        prev = m->area[CB_FOOT][k];
+    }
+    const double r_o = 0.5 * cb_model_design(m)->foot_orifice_diameter;
+    assert_true(prev < 0.1 * M_PI * r_o * r_o); /* a notch, not the orifice */
+    cb_model_free(m);
+}
+
+/* ---- precompression study ------------------------------------------------ */
+
+static void test_precompression_study_trades_ripple_for_overshoot(void **state)
+{
+    (void)state;
+    cb_precompression_settings ps;
+    cb_precompression_settings_default(&ps);
+    assert_true(ps.ncases >= 6);
+    assert_int_equal(cb_precompression_sweep(&ps, "p2_foot_open_deg", "0,3,6", "notch_area_mm2=0", NULL),
+                     CB_OK);
+    assert_int_equal(ps.ncases, 3);
+    cb_design d;
+    cb_design_reference(&d);
+    cb_precompression_result r;
+    cb_error err;
+    assert_int_equal(cb_precompression_run(&d, &ps, &r, &err), CB_OK);
+    assert_int_equal(r.n, 3);
+    for (int k = 0; k < 3; k++)
+        assert_int_equal(r.rows[k].status, CB_PRECOMPRESSION_OK);
+    /* the later P2 opens, the higher the foot chamber is squeezed before
+     * it (the overshoot above p2 grows) and the smaller the backflow into
+     * the chamber at the opening (the port-flow ripple falls) */
+    assert_true(r.rows[1].max_chamber_pressure > r.rows[0].max_chamber_pressure + 3.0 * CB_BAR);
+    assert_true(r.rows[2].max_chamber_pressure > r.rows[1].max_chamber_pressure + 3.0 * CB_BAR);
+    assert_true(r.rows[1].q2_port_ripple_pct < r.rows[0].q2_port_ripple_pct);
+    assert_true(r.rows[2].q2_port_ripple_pct < r.rows[1].q2_port_ripple_pct - 5.0);
+    /* the overshoot is the foot chamber's: above p2 (550 bar) */
+    assert_true(r.rows[2].max_chamber_pressure > ps.sim.p2);
+    char dir[] = "/tmp/camboost-precompression-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    cb_write_options wo;
+    cb_write_options_default(&wo);
+    wo.plots = 0;
+    assert_int_equal(cb_precompression_write(&r, dir, &wo, NULL, &err), CB_OK);
+    char path[256];
+    snprintf(path, sizeof path, "%s/precompression.csv", dir);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    int lines = 0;
+    char line[2048];
+    while (fgets(line, sizeof line, f))
+        lines++;
+    fclose(f);
+    assert_int_equal(lines, 1 + 3);
+    remove(path);
+    rmdir(dir);
+    cb_precompression_free(&r);
+
+    /* a key the table does not know fails the study before any run, naming
+     * the case */
+    cb_precompression_settings_default(&ps);
+    snprintf(ps.cases[1], sizeof ps.cases[1], "p2_foot_opens_deg=4");
+    assert_int_equal(cb_precompression_run(&d, &ps, &r, &err), CB_ERR_UNKNOWN_KEY);
+    assert_non_null(strstr(err.message, "case 2"));
+    assert_null(r.rows);
+    snprintf(ps.cases[1], sizeof ps.cases[1], "p2_foot_open_deg=40");
+    assert_int_equal(cb_precompression_run(&d, &ps, &r, &err), CB_ERR_RANGE);
+    assert_string_equal(err.param, "distributor.p2_foot_open_deg");
+}
+
+/* ---- transients ------------------------------------------------------------ */
+
+static void test_load_step_is_a_first_order_lag_of_the_p2_line(void **state)
+{
+    (void)state;
+    /* a 2 % smaller load orifice at 40 L/min (a stable periodic state): the
+     * machine is a flow source into the P2 line (and the P1 line seen
+     * through the ratio) drained by the load orifice, so p2 moves to its
+     * new level as a first-order lag of time constant C / G (analytic,
+     * linearised at the new state) */
+    cb_transient_settings ts;
+    cb_transient_settings_default(&ts);
+    ts.kind = CB_TRANSIENT_LOAD_STEP;
+    ts.sim.q1 = 40.0 * CB_LPM;
+    ts.sim.p2 = 400.0 * CB_BAR;
+    ts.sim.losses = 0;
+    ts.load_factor = 0.98;
+    ts.duration = 1.0;
+    ts.samples = 400;
+    cb_transient_result r;
+    cb_error err;
+    if (cb_transient_run(ref_model, &ts, &r, &err) != CB_OK)
+        fail_msg("transient: %s", err.message);
+    assert_near(r.p2_0, ts.sim.p2, 1e-3 * ts.sim.p2, "p2 before the step");
+    /* the orifice alone would take p2 to p2 / f^2 (+4.1 %); the machine's
+     * delivery falls as p2 rises (the oil's compression, eq. 13): a bit less */
+    assert_true(r.p2_end > ts.sim.p2 * 1.03 && r.p2_end < ts.sim.p2 / (0.98 * 0.98));
+    assert_true(isfinite(r.p2_time_constant));
+    assert_near(r.p2_time_constant, r.p2_tau_linear, 0.05 * r.p2_tau_linear, "p2 time constant");
+    /* the speed follows Q1 / D_M: unchanged by the load */
+    assert_near(r.speed_end, r.speed0, 5e-3 * r.speed0, "speed");
+    cb_transient_free(&r);
+}
+
+static void test_startup_from_rest_reaches_the_periodic_state(void **state)
+{
+    (void)state;
+    /* the Q1 source switched on with every pressure at p3 and the rotor at
+     * 2 % of its speed: the lines fill, the rotor runs up and p2 settles
+     * where the periodic state of the same point has it */
+    cb_transient_settings ts;
+    cb_transient_settings_default(&ts);
+    ts.kind = CB_TRANSIENT_STARTUP;
+    ts.sim.q1 = 40.0 * CB_LPM;
+    ts.sim.p2 = 400.0 * CB_BAR;
+    ts.duration = 1.2;
+    ts.samples = 300;
+    cb_transient_result r;
+    cb_error err;
+    if (cb_transient_run(ref_model, &ts, &r, &err) != CB_OK)
+        fail_msg("transient: %s", err.message);
+    assert_near(r.p2_0, ts.sim.p3, 1.0, "p2 at rest");
+    assert_true(r.speed0 < 0.05 * r.speed_end);
+    assert_near(r.p2_end, ts.sim.p2, 0.01 * ts.sim.p2, "p2 settled");
+    cb_simulate_result pr;
+    run(ref_model, &ts.sim, &pr);
+    assert_near(r.speed_end, pr.omega, 0.01 * pr.omega, "speed settled");
+    cb_simulate_free(&pr);
+    /* the time is the samples' own: rising, to the duration */
+    for (int k = 1; k < r.n; k++)
+        assert_true(r.time[k] > r.time[k - 1]);
+    assert_true(r.time[r.n - 1] >= ts.duration);
+    cb_transient_free(&r);
 }
 
 /* ---- lossless limit ----------------------------------------------------- */
@@ -479,6 +754,13 @@ int main(void)
         cmocka_unit_test(test_line_laminar_orifice_is_a_first_order_lag),
         cmocka_unit_test(test_line_turbulent_orifice_settles_at_eq7_pressure),
         cmocka_unit_test(test_trapped_chamber_follows_the_bulk_modulus_law),
+        cmocka_unit_test(test_default_timing_keeps_the_reference_results),
+        cmocka_unit_test(test_edge_keys_describe_the_land_overlap),
+        cmocka_unit_test(test_delayed_p2_opening_precompresses_the_foot_chamber),
+        cmocka_unit_test(test_precompression_and_a_v_notch_calm_the_p2_port),
+        cmocka_unit_test(test_precompression_study_trades_ripple_for_overshoot),
+        cmocka_unit_test(test_load_step_is_a_first_order_lag_of_the_p2_line),
+        cmocka_unit_test(test_startup_from_rest_reaches_the_periodic_state),
         cmocka_unit_test(test_lossless_stiff_machine_is_the_ideal_transformer),
         cmocka_unit_test(test_cycle_averages_agree_with_the_quasi_static_point),
         cmocka_unit_test(test_five_piston_variant_agrees_with_the_quasi_static_point),

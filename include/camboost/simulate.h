@@ -11,9 +11,11 @@
  *             (camboost/fluid.h), falling to zero below the cavitation
  *             pressure (the chamber then holds vapour/air instead of
  *             pulling the oil below it);
- *   valve     the port the quasi-static model assigns at each angle and its
- *             open area (block orifice over the valve slot, plus the relief
- *             notch area of the design); no open area = a trapped chamber;
+ *   valve     the valve-plate timing of the design (the [distributor] slot
+ *             edge keys, lands, relief notch; the same geometry as the
+ *             quasi-static port table): the port at each angle and its open
+ *             area; no open area = a trapped chamber, precompressed or
+ *             decompressed by its piston;
  *             flow through the valve and the block drilling in series by the
  *             orifice law with laminar-turbulent transition
  *             (cb_orifice_flow), from the channel pressure: the port
@@ -214,6 +216,11 @@ typedef struct cb_simulate_result {
     double p2_held;       /* Pa, the held P2 (pressure load) */
     double inertia;       /* kg m2, used */
     cb_point start;       /* the quasi-static point it started from */
+    int start_dead_centre_timing; /* 1: the design's timing traps a chamber,
+                             which locks the (incompressible) quasi-static
+                             model; it started from the point of the design
+                             with the ports switching at the dead centres
+                             and the reference notch instead */
     /* time series over the recorded revolution, `samples` points from
      * angle 0 (included) to 2 pi (excluded); per piston arrays are
      * [sample * pistons + piston] */
@@ -258,6 +265,140 @@ void cb_simulate_free(cb_simulate_result *r);
 cb_status cb_simulate_write(const cb_simulate_result *r, const char *dir,
                             const cb_write_options *o, cb_write_report *rep,
                             cb_error *err);
+
+/* ---- precompression study (docs/model.md §13.11) -------------------------
+ * The same operating point run on a list of valve timings: each case a set
+ * of design-key assignments on top of the design, "key=value" separated by
+ * spaces ("notch_area_mm2=0 p2_foot_open_deg=4"; a key without a section
+ * is a [distributor] key, else "section.key"). "" is the design as given.
+ * For each: the P2 port-flow ripple, the line-pressure ripple, the
+ * overshoot (max chamber pressure) and the lowest chamber pressure. */
+#define CB_PRECOMPRESSION_MAX_CASES 32
+#define CB_PRECOMPRESSION_CASE_MAX 200
+
+typedef struct cb_precompression_settings {
+    cb_simulate_settings sim; /* the operating point and model settings */
+    double step;              /* rad, quasi-static tables (1 deg) */
+    int ncases;
+    char cases[CB_PRECOMPRESSION_MAX_CASES][CB_PRECOMPRESSION_CASE_MAX];
+} cb_precompression_settings;
+
+/* The simulate defaults (Q1 20 L/min, p2 550 bar) and the built-in cases
+ * on the design's timing: the design; no constant notch; P2 opening 2, 4,
+ * 6 deg after the outer dead centre (foot precompression); 4 deg with a
+ * 4 deg V notch; the same with the P3 opening of the foot 4 deg after the
+ * inner dead centre (decompression too); lands 2 deg wider. */
+void cb_precompression_settings_default(cb_precompression_settings *s);
+
+/* Replace the cases by one key swept over comma-separated values
+ * ("p2_foot_open_deg", "0,2,4,6"), each on top of `base` (assignments as
+ * in a case, may be NULL). CB_ERR_RANGE for more than
+ * CB_PRECOMPRESSION_MAX_CASES values or a case longer than its room. */
+cb_status cb_precompression_sweep(cb_precompression_settings *s, const char *key,
+                                  const char *values, const char *base, cb_error *err);
+
+typedef enum cb_precompression_status {
+    CB_PRECOMPRESSION_OK = 0,
+    CB_PRECOMPRESSION_FAILED = 1 /* the dynamic model did not run: reason */
+} cb_precompression_status;
+
+typedef struct cb_precompression_row {
+    int index;            /* 1.. */
+    char label[CB_PRECOMPRESSION_CASE_MAX]; /* the case ("design" for "") */
+    int status;           /* cb_precompression_status */
+    char reason[256];
+    int settled, stable, start_dead_centre_timing;
+    double p1, q2, speed_rpm, efficiency; /* Pa, m3/s, rpm, - */
+    double q2_port_ripple_pct, q2_line_ripple_pct;
+    double p2_ripple;     /* Pa peak to peak */
+    double max_chamber_pressure, min_chamber_pressure; /* Pa */
+    double floquet_multiplier;
+} cb_precompression_row;
+
+typedef struct cb_precompression_result {
+    int n;
+    cb_precompression_row *rows;
+    cb_simulate_settings sim; /* the settings used */
+} cb_precompression_result;
+
+/* Run every case. A case naming an unknown key or a value out of range, or
+ * giving an invalid design, fails the study before any run (the error
+ * names the case); a case whose simulation fails is a FAILED row with its
+ * reason. The caller frees r with cb_precompression_free. */
+cb_status cb_precompression_run(const cb_design *d, const cb_precompression_settings *s,
+                                cb_precompression_result *r, cb_error *err);
+void cb_precompression_free(cb_precompression_result *r);
+
+/* DIR/precompression.csv (field table "precompression_case"), atomically;
+ * with o->plots the picture precompression (the four quantities against
+ * the case). */
+cb_status cb_precompression_write(const cb_precompression_result *r, const char *dir,
+                                  const cb_write_options *o, cb_write_report *rep,
+                                  cb_error *err);
+
+/* ---- transients (docs/model.md §13.12) ------------------------------------
+ * The same model integrated in time from a given start instead of to its
+ * periodic state:
+ *  - start-up: every chamber and line at p3 and the rotor nearly at rest
+ *    (start_speed) when the Q1 source is switched on at t = 0 (form Q1_P2,
+ *    the load orifice of the periodic state of the settings' point);
+ *  - load step: from the periodic state of the settings' point, the load
+ *    orifice area multiplied by load_factor at t = 0.
+ * The block angle stays the independent variable, so the rotor cannot start
+ * from exactly zero speed: start-up begins at start_speed (default 2 % of
+ * the quasi-static speed), and a run in which the rotor stalls ends with
+ * CB_ERR_NOT_CONVERGED. */
+typedef enum cb_transient_kind {
+    CB_TRANSIENT_STARTUP = 0,
+    CB_TRANSIENT_LOAD_STEP = 1
+} cb_transient_kind;
+
+typedef struct cb_transient_settings {
+    cb_simulate_settings sim; /* the point (form Q1_P2 for start-up) */
+    int kind;                 /* cb_transient_kind */
+    double duration;          /* s (1) */
+    double load_factor;       /* load step: new / old load area (0.9) */
+    double start_speed;       /* rad/s, start-up; 0 = 2 % of the
+                                 quasi-static speed */
+    int samples;              /* samples over the duration (1000) */
+} cb_transient_settings;
+
+void cb_transient_settings_default(cb_transient_settings *s);
+
+typedef struct cb_transient_result {
+    int kind;
+    int n;                    /* samples */
+    double *time;             /* s from the step */
+    double *speed;            /* rad/s */
+    double *p1, *p2, *p3;     /* Pa, line pressures */
+    double *q_load;           /* m3/s into the load */
+    double *q_source1;        /* m3/s from the P1 source */
+    double load_area0, load_area1; /* m2, before and after the step */
+    double speed0, speed_end; /* rad/s at the start and the end (means of the
+                                 last revolution for the end) */
+    double p2_0, p2_end;      /* Pa, the same for p2 */
+    double p2_time_constant;  /* s, time for p2 to cover 63.2 % of its
+                                 change (NaN if it did not) */
+    double p2_tau_linear;     /* s, the first-order estimate C / G of the P2
+                                 node: C = (V2 + V1/r^2)/K (the P1 line seen
+                                 through the ratio r, unless P1 is held), G
+                                 for a load step the conductance of the load
+                                 and of the machine's delivery together, from
+                                 the step's static gain (1 - f) Q0 / dp2;
+                                 for start-up the load's alone, Q2 / (2 p2) */
+} cb_transient_result;
+
+/* Run the transient; the caller frees r with cb_transient_free. */
+cb_status cb_transient_run(const cb_model *m, const cb_transient_settings *s,
+                           cb_transient_result *r, cb_error *err);
+void cb_transient_free(cb_transient_result *r);
+
+/* DIR/transient.csv (field table "transient_sample": time, speed, line
+ * pressures, load and source flows) and with o->plots the picture
+ * transient (speed and p2 against time). */
+cb_status cb_transient_write(const cb_transient_result *r, const char *dir,
+                             const cb_write_options *o, cb_write_report *rep,
+                             cb_error *err);
 
 CB_END_DECLS
 
