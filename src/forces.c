@@ -188,9 +188,43 @@ static fb_result fb_fill(fb_solution *sol, double r, double ah, double bh,
     return FB_OK;
 }
 
+/* The solve without friction (every coefficient 0), the first of every
+ * state: fb_solve's arithmetic with mu = 0 written out (no tilt, no bore
+ * friction moments: G(R) = cos(phi) R), so that it costs one division
+ * instead of fb_solve's square root and walk. The same numbers as
+ * fb_solve(st, 0, 0, 0, ...). */
+static inline fb_result fb_solve_frictionless(const fb_state *st, fb_solution *sol,
+                                              double *diag)
+{
+    const double dk = st->lh - st->lf;
+    if (!(dk < -CB_FORCES_MIN_WEDGE * st->span)) {
+        *diag = dk;
+        return FB_LOCKED_WEDGE;
+    }
+    const double cpsi = st->cphi;
+    if (!(cpsi > CB_FORCES_MIN_GAIN)) {
+        *diag = cpsi;
+        return FB_LOCKED_GAIN;
+    }
+    if (!(st->b > 0.0)) {
+        *diag = 0.0;
+        return FB_LIFTOFF;
+    }
+    const double idk = 1.0 / dk;
+    const double spsi = st->sphi;
+    const double r = st->b / cpsi;
+    sol->r = r;
+    sol->nh = ((st->lf * spsi) * idk) * r + (-st->lf * st->m_at * idk);
+    sol->nf = (-(st->lh * spsi) * idk) * r + (st->lh * st->m_at * idk);
+    sol->cpsi = cpsi;
+    sol->spsi = spsi;
+    sol->q = 0.0;
+    return FB_OK;
+}
+
 /* One solve with given coefficients.  On FB_LOCKED_GAIN *gain_out is the
  * offending slope; on FB_LIFTOFF it is G(0). */
-static fb_result fb_solve(const fb_state *st, double mu_rb, double mu_h,
+static inline fb_result fb_solve(const fb_state *st, double mu_rb, double mu_h,
                           double mu_f, fb_solution *sol, double *diag)
 {
     /* sin gamma (< 1 checked by the caller); no tilt when the roller does
@@ -260,7 +294,7 @@ static fb_result fb_solve(const fb_state *st, double mu_rb, double mu_h,
         const double mid = last ? 2.0 * left + 1.0 : 0.5 * (left + t[i]);
         const double gain = cpsi + wh * sgn(ah * mid + bh) * ah +
                             wf * sgn(af * mid + bf) * af;
-        gain_min = fmin(gain_min, gain);
+        gain_min = gain < gain_min ? gain : gain_min; /* fmin, inlined: finite */
         const bool at_left_ok = (i == 0) ? (b == g_left) : false;
         if (last) {
             /* the branch that carries large cam forces */
@@ -276,14 +310,14 @@ static fb_result fb_solve(const fb_state *st, double mu_rb, double mu_h,
         }
         const double g_right = g_left + gain * (t[i] - left);
         if (fabs(gain) <= CB_FORCES_MIN_GAIN) {
-            if (b >= fmin(g_left, g_right) && b <= fmax(g_left, g_right))
+            if (b >= (g_left < g_right ? g_left : g_right) && b <= (g_left < g_right ? g_right : g_left))
                 roots += 2; /* flat piece at the load: indeterminate */
         } else if (gain > 0.0 ? ((b > g_left || at_left_ok) && b <= g_right)
                               : ((b < g_left || at_left_ok) && b >= g_right)) {
             r = left + (b - g_left) / gain;
             roots++;
         }
-        g_min = fmin(g_min, g_right);
+        g_min = g_right < g_min ? g_right : g_min;
         left = t[i];
         g_left = g_right;
     }
@@ -412,7 +446,7 @@ cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
     double mu_rb = 0.0, mu_h = 0.0, mu_f = 0.0, diag = 0.0;
     const bool has_rb = fr && fr->cof_rb, has_pb = fr && fr->cof_pb;
     fb_solution sol;
-    fb_result res = fb_solve(&st, mu_rb, mu_h, mu_f, &sol, &diag);
+    fb_result res = fb_solve_frictionless(&st, &sol, &diag);
 
     if (res == FB_OK && (has_rb || has_pb)) {
         const int passes = fr->iterations < 1 ? 1 : fr->iterations;

@@ -345,10 +345,30 @@ double cb_friction_family_eval(const cb_friction_family *f, double s,
     size_t k = 0; /* p_k <= p* < p_{k+1} */
     while (k + 2 < n && f->p_star_pa[k + 1] <= p_star_pa)
         ++k;
-    const double mu0 = cb_friction_curve_eval(&f->curve[k], s);
+    const cb_friction_curve *c0 = &f->curve[k], *c1 = &f->curve[k + 1];
     if (p_star_pa == f->p_star_pa[k])
-        return mu0;
-    const double mu1 = cb_friction_curve_eval(&f->curve[k + 1], s);
+        return cb_friction_curve_eval(c0, s);
+    double mu0, mu1;
+    if (c0->type == cb_friction_parametric && c1->type == cb_friction_parametric &&
+        c0->data.parametric.s_stribeck == c1->data.parametric.s_stribeck &&
+        c0->data.parametric.delta == c1->data.parametric.delta) {
+        /* two parametric curves with the same transition (the default
+         * roller/bushing family): their exp term is the same number, so
+         * it is evaluated once -- the same values, bit for bit, at half
+         * the cost of the hot spot of a map */
+        const cb_stribeck_params *a = &c0->data.parametric, *b = &c1->data.parametric;
+        const double as = fabs(s);
+        const double e = exp(-stribeck_power(as / a->s_stribeck, a->delta));
+        mu0 = a->mu_coulomb + (a->mu_static - a->mu_coulomb) * e;
+        if (a->k_viscous != 0.0)
+            mu0 += a->k_viscous * as;
+        mu1 = b->mu_coulomb + (b->mu_static - b->mu_coulomb) * e;
+        if (b->k_viscous != 0.0)
+            mu1 += b->k_viscous * as;
+    } else {
+        mu0 = cb_friction_curve_eval(c0, s);
+        mu1 = cb_friction_curve_eval(c1, s);
+    }
     /* linear in log10(p*) */
     const double w = log(p_star_pa / f->p_star_pa[k]) /
                      log(f->p_star_pa[k + 1] / f->p_star_pa[k]);

@@ -19,7 +19,8 @@ static double cof_eval(void *ctx, double speed, double load)
 {
     const point_friction *f = ctx;
     const double s = cb_friction_sommerfeld(f->mu, speed, load);
-    return fmin(CB_COF_MAX, f->scale * cb_friction_family_eval(f->family, s, load));
+    const double cof = f->scale * cb_friction_family_eval(f->family, s, load);
+    return cof < CB_COF_MAX ? cof : CB_COF_MAX; /* fmin(CB_COF_MAX, cof), NaN too, inlined */
 }
 
 void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c)
