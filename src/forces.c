@@ -225,7 +225,8 @@ static inline fb_result fb_solve_frictionless(const fb_state *st, fb_solution *s
 /* One solve with given coefficients.  On FB_LOCKED_GAIN *gain_out is the
  * offending slope; on FB_LIFTOFF it is G(0). */
 static inline fb_result fb_solve(const fb_state *st, double mu_rb, double mu_h,
-                          double mu_f, fb_solution *sol, double *diag)
+                                 double mu_f, double hint_nh, double hint_nf,
+                                 fb_solution *sol, double *diag)
 {
     /* sin gamma (< 1 checked by the caller); no tilt when the roller does
      * not spin (omega = 0: direction undefined, kinetic model gives 0). */
@@ -260,6 +261,23 @@ static inline fb_result fb_solve(const fb_state *st, double mu_rb, double mu_h,
             return FB_LIFTOFF;
         }
         return fb_fill(sol, st->b / cpsi, ah, bh, af, bf, cpsi, spsi, q);
+    }
+
+    /* The common case without the walk: when every piece of G rises
+     * (cos psi outweighs both friction terms whatever their signs) G has
+     * at most one root, and with B above G(0) it lies on R > 0. The
+     * reactions' signs of the previous solve (hint_nh, hint_nf: the
+     * frictionless one) give the piece to try; if the root found there has
+     * those signs it is the root, the one the walk finds (to round-off).
+     * Otherwise, the walk. */
+    const double rise = cpsi - fabs(wh * ah) - fabs(wf * af);
+    if (rise > CB_FORCES_MIN_GAIN && hint_nh != 0.0 && hint_nf != 0.0 &&
+        st->b > wh * fabs(bh) + wf * fabs(bf)) {
+        const double sh = hint_nh > 0.0 ? 1.0 : -1.0, sf = hint_nf > 0.0 ? 1.0 : -1.0;
+        const double gain = cpsi + wh * sh * ah + wf * sf * af;
+        const double r = (st->b - wh * sh * bh - wf * sf * bf) / gain;
+        if (r > 0.0 && (ah * r + bh) * sh >= 0.0 && (af * r + bf) * sf >= 0.0)
+            return fb_fill(sol, r, ah, bh, af, bf, cpsi, spsi, q);
     }
 
     /* Kinks of G on R > 0, sorted. */
@@ -472,7 +490,7 @@ cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
                     return fb_fail(out, CB_PISTON_INVALID, f_hyd, err, CB_ERR_RANGE,
                                    "cof_pb callback value (foot guide)", mu_f, 0.0);
             }
-            res = fb_solve(&st, mu_rb, mu_h, mu_f, &sol, &diag);
+            res = fb_solve(&st, mu_rb, mu_h, mu_f, sol.nh, sol.nf, &sol, &diag);
         }
     }
     switch (res) {
