@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "csv.h"
+#include "friction_impl.h"
 
 /* ---------------------------------------------------------------------
  * Helpers
@@ -373,6 +374,72 @@ double cb_friction_family_eval(const cb_friction_family *f, double s,
     const double w = log(p_star_pa / f->p_star_pa[k]) /
                      log(f->p_star_pa[k + 1] / f->p_star_pa[k]);
     return mu0 + w * (mu1 - mu0);
+}
+
+void friction_prep_init(friction_prep *p, const cb_friction_family *f)
+{
+    memset(p, 0, sizeof *p);
+    if (!f || f->n == 0 || f->n > CB_FRICTION_FAMILY_MAX)
+        return;
+    const size_t n = f->n;
+    for (size_t i = 0; i < n; i++) {
+        const cb_friction_curve *c = &f->curve[i];
+        if (c->type != cb_friction_parametric ||
+            c->data.parametric.s_stribeck != f->curve[0].data.parametric.s_stribeck ||
+            c->data.parametric.delta != f->curve[0].data.parametric.delta)
+            return;
+    }
+    p->n = n;
+    p->inv_s_stribeck = 1.0 / f->curve[0].data.parametric.s_stribeck;
+    p->delta = f->curve[0].data.parametric.delta;
+    for (size_t i = 0; i < n; i++) {
+        const cb_stribeck_params *c = &f->curve[i].data.parametric;
+        p->p_star[i] = f->p_star_pa[i];
+        p->log_p[i] = log(f->p_star_pa[i]);
+        p->inv_log_step[i] = i + 1 < n ? 1.0 / log(f->p_star_pa[i + 1] / f->p_star_pa[i]) : 0.0;
+        p->mu_c[i] = c->mu_coulomb;
+        p->amp[i] = c->mu_static - c->mu_coulomb;
+        p->k[i] = c->k_viscous;
+    }
+    p->fast = 1;
+}
+
+double friction_prep_eval(const friction_prep *p, const cb_friction_family *f,
+                          double mu, double speed, double load)
+{
+    if (!p->fast || isnan(mu) || isnan(speed) || isnan(load))
+        return cb_friction_family_eval(f, cb_friction_sommerfeld(mu, speed, load), load);
+    /* cb_friction_sommerfeld */
+    const double ps = load > CB_FRICTION_P_STAR_FLOOR_PA ? load : CB_FRICTION_P_STAR_FLOOR_PA;
+    const double s = fabs(mu * fabs(speed) / ps);
+    if (isnan(s))
+        return NAN;
+    /* parametric_eval's exp term, shared by the curves */
+    const double e = exp(-stribeck_power(s * p->inv_s_stribeck, p->delta));
+    const size_t n = p->n;
+    size_t k = 0;
+    if (n > 1 && load > p->p_star[0]) {
+        if (load >= p->p_star[n - 1]) {
+            k = n - 1;
+        } else {
+            while (k + 2 < n && p->p_star[k + 1] <= load)
+                ++k;
+            double mu0 = p->mu_c[k] + p->amp[k] * e;
+            if (p->k[k] != 0.0)
+                mu0 += p->k[k] * s;
+            if (load == p->p_star[k])
+                return mu0;
+            double mu1 = p->mu_c[k + 1] + p->amp[k + 1] * e;
+            if (p->k[k + 1] != 0.0)
+                mu1 += p->k[k + 1] * s;
+            const double w = (log(load) - p->log_p[k]) * p->inv_log_step[k];
+            return mu0 + w * (mu1 - mu0);
+        }
+    }
+    double m0 = p->mu_c[k] + p->amp[k] * e;
+    if (p->k[k] != 0.0)
+        m0 += p->k[k] * s;
+    return m0;
 }
 
 double cb_friction_sommerfeld(double mu_pas, double speed_ms, double p_star_pa)

@@ -65,6 +65,8 @@ static cb_status setup_friction(cb_model *m, cb_error *err)
     } else {
         cb_friction_default_piston_bore(&m->pb);
     }
+    friction_prep_init(&m->rb_prep, &m->rb);
+    friction_prep_init(&m->pb_prep, &m->pb);
     return CB_OK;
 }
 

@@ -10,6 +10,7 @@
 #include "camboost/forces.h"
 #include "camboost/friction.h"
 #include "camboost/point.h"
+#include "friction_impl.h"
 
 enum { CB_HEAD = 0, CB_FOOT = 1 };
 
@@ -33,6 +34,7 @@ struct cb_model {
     cb_design d;
     cb_fluid fluid;
     cb_friction_family rb, pb;
+    friction_prep rb_prep, pb_prep; /* the same, for the solver's hot loop */
     cb_bearing_params bearing;
     cb_piston_geometry geom;
     cb_groove groove[3]; /* P1, P2, P3 */

@@ -18,8 +18,9 @@
 static double cof_eval(void *ctx, double speed, double load)
 {
     const point_friction *f = ctx;
-    const double s = cb_friction_sommerfeld(f->mu, speed, load);
-    const double cof = f->scale * cb_friction_family_eval(f->family, s, load);
+    /* = cb_friction_family_eval(family, cb_friction_sommerfeld(mu, speed,
+     * load), load), prepared (friction_impl.h) */
+    const double cof = f->scale * friction_prep_eval(f->prep, f->family, f->mu, speed, load);
     return cof < CB_COF_MAX ? cof : CB_COF_MAX; /* fmin(CB_COF_MAX, cof), NaN too, inlined */
 }
 
@@ -42,8 +43,8 @@ void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c)
     e->nu_factor = cb_leak_ring(1.0, 1.0, e->nu0, m->d.leak_exponent);
     e->p_cav = cb_fluid_cavitation_pressure(&m->fluid);
     if (e->losses & CB_LOSS_FRICTION) {
-        e->frb = (point_friction){&m->rb, e->mu, m->d.rb_scale};
-        e->fpb = (point_friction){&m->pb, e->mu, m->d.pb_scale};
+        e->frb = (point_friction){&m->rb, e->mu, m->d.rb_scale, &m->rb_prep};
+        e->fpb = (point_friction){&m->pb, e->mu, m->d.pb_scale, &m->pb_prep};
         e->fr = (cb_piston_friction){cof_eval, cof_eval, &e->frb, &e->fpb, 1};
     }
 }

@@ -100,6 +100,17 @@
  * step in ~12 steps. */
 #define CB_ROOT_EXPAND 2.0
 
+/* The friction correction of the lossless slope for the second starting
+ * point (src/point_root.c, friction_slope_factor): the share of the
+ * friction and bearing torque of the first pass that grows with the
+ * unknown pressure. Fitted over the reference maps (forward, inverse and
+ * reverse forms: 0.45-0.6 for most points, 0.3-0.78 at the corners);
+ * the factor it gives is held within [CB_ROOT_SLOPE_MIN, 1 /
+ * CB_ROOT_SLOPE_MIN], a guard for designs far from the reference. Only the
+ * number of passes depends on it, never the root. */
+#define CB_ROOT_FRICTION_SLOPE 0.55
+#define CB_ROOT_SLOPE_MIN 0.5
+
 /* Second starting point when the Newton step from the first is degenerate
  * (not finite, or no move): x0 (1 + CB_ROOT_NUDGE_REL) + CB_ROOT_NUDGE_PA,
  * far above the residual's round-off, small against any working pressure. */
@@ -108,10 +119,13 @@
 
 /* First guess of the unknown pressure when the caller gives none, as a
  * share of the ideal pressure rise above p3: losses lower a delivered
- * pressure (the efficiency is 0.6-0.8 over the reference map, so 0.8 of the
- * ideal rise) and raise a needed feed pressure (1.25 = 1 / 0.8). */
-#define CB_GUESS_DELIVERED 0.8
-#define CB_GUESS_FEED 1.25
+ * pressure and raise a needed feed pressure. The delivered rise is 0.61-0.77
+ * of the ideal one over the reference map (50..400 bar x 2..80 L/min);
+ * 0.75 sits in the bulk of it (measured: 3.73 passes a point solved alone
+ * against 3.95 with 0.8 and 3.83 with 0.72); the feed guess is its
+ * inverse. Only the number of passes depends on it. */
+#define CB_GUESS_DELIVERED 0.75
+#define CB_GUESS_FEED 1.3333333333333333 /* 1 / 0.75 */
 
 /* Floor on the ideal pressure rise used to scale the first guess and the
  * search range, Pa: 1 bar keeps them finite when the known pressure hardly
@@ -131,6 +145,7 @@
 typedef struct point_friction {
     const cb_friction_family *family;
     double mu, scale;
+    const friction_prep *prep; /* the family prepared (model_impl.h) */
 } point_friction;
 
 /* Everything one pass at a trial state needs and produces. Built by
