@@ -217,6 +217,18 @@ double cb_map_guess(const cb_point *prev, double p1, double p3)
     return p3 + (prev->p2 - prev->p3) * (p1 - p3) / (prev->p1 - prev->p3);
 }
 
+double cb_map_guess_row(const cb_point *prev2, const cb_point *prev, double p1, double p3)
+{
+    const double g1 = cb_map_guess(prev, p1, p3);
+    if (!(g1 > 0.0) || !prev2 || !(cb_map_guess(prev2, p1, p3) > 0.0) || !(prev->p1 > prev2->p1))
+        return g1;
+    /* the ratio of the pressure rises, linear in p1 through both points */
+    const double r1 = (prev->p2 - prev->p3) / (prev->p1 - prev->p3);
+    const double r0 = (prev2->p2 - prev2->p3) / (prev2->p1 - prev2->p3);
+    const double r = r1 + (r1 - r0) * (p1 - prev->p1) / (prev->p1 - prev2->p1);
+    return r > 0.0 && isfinite(r) ? p3 + r * (p1 - p3) : g1;
+}
+
 cb_status cb_map_run(const cb_model *m, const cb_map_settings *s, cb_map *out,
                      cb_error *err)
 {
@@ -290,14 +302,14 @@ cb_status cb_map_run(const cb_model *m, const cb_map_settings *s, cb_map *out,
     omp_init_lock(&lock);
 
     /* One task per Q1 row, its points solved in order of rising p1, each
-     * started from its left neighbour's solution (cb_map_guess): a point
-     * then takes about three passes over the lobe instead of four. The
+     * started from its two left neighbours' solutions (cb_map_guess_row): a
+     * point then takes about three passes over the lobe instead of four. The
      * result of a point depends only on its row, never on which thread ran
      * it, so the map is the same whatever the thread count. */
 #pragma omp parallel for num_threads(nt) schedule(dynamic, 1) default(none) \
     shared(m, c0, map, total, progress, ctx, fail_at, fail_err, lock)
     for (int j = 0; j < map.n_q1; j++) {
-        const cb_point *prev = NULL;
+        const cb_point *prev = NULL, *prev2 = NULL;
         for (int i = 0; i < map.n_p1; i++) {
             const size_t k = (size_t)j * (size_t)map.n_p1 + (size_t)i;
             size_t failed_at;
@@ -311,9 +323,10 @@ cb_status cb_map_run(const cb_model *m, const cb_map_settings *s, cb_map *out,
                 cb_conditions c = c0;
                 c.p1 = map.p1[i];
                 c.q1 = map.q1[j];
-                c.guess = cb_map_guess(prev, c.p1, c.p3);
+                c.guess = cb_map_guess_row(prev2, prev, c.p1, c.p3);
                 cb_point *pt = &map.points[k];
                 s = cb_point_solve(m, &c, pt, NULL, &e);
+                prev2 = prev;
                 prev = pt;
                 if (s == CB_OK) {
                     char buf[64];

@@ -94,7 +94,7 @@ static void run_map(const cb_grid *gp, const cb_grid *gq, int threads, cb_map *o
 }
 
 /* Each point of a 4 x 3 map is bitwise the point solved on its own with the
- * map's documented first guess (cb_map_guess from its left neighbour): the
+ * map's documented first guess (cb_map_guess_row from its left neighbours): the
  * map adds nothing else (no shared state between points). And the warm
  * start changes nothing physical: a cold solve agrees to the solver's
  * tolerance (1e-7 relative on the pressure; 1e-6 allowed). */
@@ -112,7 +112,8 @@ static void test_map_equals_point_by_point(void **state)
             c.form = CB_FORM_P1_Q1;
             c.p1 = map.p1[i];
             c.q1 = map.q1[j];
-            c.guess = cb_map_guess(i > 0 ? cb_map_at(&map, i - 1, j) : NULL, c.p1, c.p3);
+            c.guess = cb_map_guess_row(i > 1 ? cb_map_at(&map, i - 2, j) : NULL,
+                                       i > 0 ? cb_map_at(&map, i - 1, j) : NULL, c.p1, c.p3);
             cb_point alone, cold;
             cb_error err;
             assert_int_equal(cb_point_solve(model, &c, &alone, NULL, &err), CB_OK);
