@@ -361,6 +361,15 @@ static cb_status fb_fail(cb_piston_forces *out, cb_piston_regime regime,
                         what, value, bound);
 }
 
+/* The point solver's friction coefficient: the prepared family's value
+ * scaled, capped (as its callback cof_eval was). */
+static inline double fb_cof(const friction_prep *p, const cb_friction_family *f, double mu,
+                            double scale, double cap, double speed, double load)
+{
+    const double cof = scale * friction_prep_eval(p, f, mu, speed, load);
+    return cof < cap ? cof : cap; /* fmin(cap, cof), NaN too */
+}
+
 static inline bool fb_pos(double x) { return isfinite(x) && x > 0.0; }
 static inline bool fb_nonneg(double x) { return isfinite(x) && x >= 0.0; }
 
@@ -424,10 +433,30 @@ cb_status cb_piston_check(const cb_piston_geometry *g,
     return CB_OK;
 }
 
-cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
-                                          const cb_piston_input *in,
-                                          const cb_piston_friction *fr,
-                                          cb_piston_forces *out, cb_error *err)
+void cb_piston_step_init(cb_piston_step *k, const cb_piston_geometry *g,
+                         double rho, double drho, double ddrho)
+{
+    k->rho = rho;
+    k->drho = drho;
+    k->ddrho = ddrho;
+    k->s = sqrt(rho * rho + drho * drho); /* no overflow at these scales */
+    const double inv_s = 1.0 / k->s;
+    k->cphi = rho * inv_s;
+    k->sphi = drho * inv_s;
+    k->lh = rho - g->guide_head_radius_m;
+    k->lf = rho - g->guide_foot_radius_m;
+    k->srb = k->s / g->roller_radius_m + 1.0;
+}
+
+/* The balance, for both entries: the kinematic constants from k (or
+ * computed from in when k is NULL: the same expressions), friction from
+ * the callbacks of fr or, when fp is given, from the prepared families
+ * (inlined, so that the three evaluations overlap). Always inlined into
+ * the two entries, which therefore compile to specialised code. */
+static inline __attribute__((always_inline)) cb_status
+fb_balance(const cb_piston_geometry *g, const cb_piston_input *in,
+           const cb_piston_step *k, const cb_piston_friction *fr,
+           const cb_piston_friction_prep *fp, cb_piston_forces *out, cb_error *err)
 {
     const double rho = in->rho_m, drho = in->drho_m, w = in->omega_rads;
     const double m = g->mass_kg;
@@ -435,18 +464,21 @@ cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
     const double f_hyd = in->p_head_pa * g->area_annulus_m2 +
                          in->p_foot_pa * g->area_foot_m2 -
                          in->p_case_pa * g->area_head_m2;
-    const double s = sqrt(rho * rho + drho * drho); /* no overflow at these scales */
+    cb_piston_step kk;
+    if (!k) {
+        cb_piston_step_init(&kk, g, rho, drho, in->ddrho_m);
+        k = &kk;
+    }
     const double v = drho * w;
     const double m_ar = m * (in->ddrho_m - rho) * w2;
 
     fb_state st;
-    const double inv_s = 1.0 / s;
-    st.cphi = rho * inv_s;
-    st.sphi = drho * inv_s;
+    st.cphi = k->cphi;
+    st.sphi = k->sphi;
     st.s_w = sgn(w);
     st.s_v = sgn(v);
-    st.lh = rho - g->guide_head_radius_m;
-    st.lf = rho - g->guide_foot_radius_m;
+    st.lh = k->lh;
+    st.lf = k->lf;
     st.span = g->guide_head_radius_m - g->guide_foot_radius_m;
     st.m_at = 2.0 * m * drho * w2;
     st.b = f_hyd - m_ar;
@@ -455,22 +487,23 @@ cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
     st.r_pin = g->pin_radius_m;
     st.r_r = g->roller_radius_m;
 
-    const double speed_rb = g->pin_radius_m * fabs(w) * (s / g->roller_radius_m + 1.0);
+    const double speed_rb = g->pin_radius_m * fabs(w) * k->srb;
     const double speed_pb = fabs(v);
     const double area_rb = 2.0 * g->pin_radius_m * g->roller_length_m;
     const double area_h = g->head_diameter_m * g->guide_head_length_m;
     const double area_f = g->foot_diameter_m * g->guide_foot_length_m;
 
     double mu_rb = 0.0, mu_h = 0.0, mu_f = 0.0, diag = 0.0;
-    const bool has_rb = fr && fr->cof_rb, has_pb = fr && fr->cof_pb;
+    const bool has_rb = fp || (fr && fr->cof_rb), has_pb = fp || (fr && fr->cof_pb);
     fb_solution sol;
     fb_result res = fb_solve_frictionless(&st, &sol, &diag);
 
     if (res == FB_OK && (has_rb || has_pb)) {
-        const int passes = fr->iterations < 1 ? 1 : fr->iterations;
+        const int passes = fp ? 1 : fr->iterations < 1 ? 1 : fr->iterations;
         for (int k = 0; k < passes && res == FB_OK; k++) {
             if (has_rb) {
-                mu_rb = fr->cof_rb(fr->ctx_rb, speed_rb, sol.r / area_rb);
+                mu_rb = fp ? fb_cof(fp->rb, fp->rb_family, fp->mu, fp->rb_scale, fp->cap, speed_rb, sol.r / area_rb)
+                           : fr->cof_rb(fr->ctx_rb, speed_rb, sol.r / area_rb);
                 if (!fb_nonneg(mu_rb))
                     return fb_fail(out, CB_PISTON_INVALID, f_hyd, err, CB_ERR_RANGE,
                                    "cof_rb callback value", mu_rb, 0.0);
@@ -481,8 +514,13 @@ cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
                                    mu_rb * g->pin_radius_m / g->roller_radius_m, 1.0);
             }
             if (has_pb) {
-                mu_h = fr->cof_pb(fr->ctx_pb, speed_pb, fabs(sol.nh) / area_h);
-                mu_f = fr->cof_pb(fr->ctx_pb, speed_pb, fabs(sol.nf) / area_f);
+                if (fp) {
+                    mu_h = fb_cof(fp->pb, fp->pb_family, fp->mu, fp->pb_scale, fp->cap, speed_pb, fabs(sol.nh) / area_h);
+                    mu_f = fb_cof(fp->pb, fp->pb_family, fp->mu, fp->pb_scale, fp->cap, speed_pb, fabs(sol.nf) / area_f);
+                } else {
+                    mu_h = fr->cof_pb(fr->ctx_pb, speed_pb, fabs(sol.nh) / area_h);
+                    mu_f = fr->cof_pb(fr->ctx_pb, speed_pb, fabs(sol.nf) / area_f);
+                }
                 if (!fb_nonneg(mu_h))
                     return fb_fail(out, CB_PISTON_INVALID, f_hyd, err, CB_ERR_RANGE,
                                    "cof_pb callback value (head guide)", mu_h, 0.0);
@@ -539,4 +577,22 @@ cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
     out->hydraulic_force_n = f_hyd;
     out->regime = CB_PISTON_CONTACT;
     return CB_OK;
+}
+
+cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
+                                          const cb_piston_input *in,
+                                          const cb_piston_friction *fr,
+                                          cb_piston_forces *out, cb_error *err)
+{
+    return fb_balance(g, in, NULL, fr, NULL, out, err);
+}
+
+cb_status cb_piston_force_balance_step(const cb_piston_geometry *g,
+                                       const cb_piston_step *k, double omega,
+                                       double p_head, double p_foot, double p_case,
+                                       const cb_piston_friction_prep *fp,
+                                       cb_piston_forces *out)
+{
+    const cb_piston_input in = {k->rho, k->drho, k->ddrho, omega, p_head, p_foot, p_case};
+    return fb_balance(g, &in, k, NULL, fp, out, NULL);
 }

@@ -36,6 +36,7 @@ void cb_model_free(cb_model *m)
             free(m->sw[r][s].weight);
             free(m->sw[r][s].fraction);
         }
+    free(m->fstep);
     cb_tables_free(m->t);
     free(m);
 }
@@ -398,6 +399,14 @@ cb_status cb_model_create(const cb_design *d, double step, cb_model **out,
         }
     }
     find_dead_centres(m);
+    m->fstep = malloc((size_t)m->steps * sizeof *m->fstep);
+    if (!m->fstep) {
+        cb_model_free(m);
+        return cb_error_set(err, CB_ERR_NOMEM, "out of memory");
+    }
+    for (int k = 0; k < m->steps; k++)
+        cb_piston_step_init(&m->fstep[k], &m->geom, m->t->kin[k].rho, m->t->kin[k].drho,
+                            m->t->kin[k].ddrho);
     st = setup_valves(m);
     if (st == CB_OK)
         st = setup_groove_drops(m);

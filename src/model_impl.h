@@ -10,6 +10,7 @@
 #include "camboost/forces.h"
 #include "camboost/friction.h"
 #include "camboost/point.h"
+#include "forces_impl.h"
 #include "friction_impl.h"
 
 enum { CB_HEAD = 0, CB_FOOT = 1 };
@@ -42,6 +43,7 @@ struct cb_model {
     double axis_cos[CB_MODEL_SLOTS], axis_sin[CB_MODEL_SLOTS]; /* piston axes, block frame */
     double psi_idc, psi_odc;
     /* per lobe-phase step k */
+    cb_piston_step *fstep;   /* the force balance's kinematic constants */
     int *port[2];            /* port (1, 2, 3) of head / foot */
     double *area[2], *dh[2], *xi[2]; /* valve interface */
     double area_full[2];     /* full orifice + notch */

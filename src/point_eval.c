@@ -46,6 +46,8 @@ void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c)
         e->frb = (point_friction){&m->rb, e->mu, m->d.rb_scale, &m->rb_prep};
         e->fpb = (point_friction){&m->pb, e->mu, m->d.pb_scale, &m->pb_prep};
         e->fr = (cb_piston_friction){cof_eval, cof_eval, &e->frb, &e->fpb, 1};
+        e->fp = (cb_piston_friction_prep){&m->rb_prep, &m->pb_prep, &m->rb, &m->pb,
+                                          e->mu, m->d.rb_scale, m->d.pb_scale, CB_COF_MAX};
     }
 }
 
@@ -156,11 +158,12 @@ static int sweep(point_eval *e)
                 if (e->q_in[port])
                     e->q_in[port][j] += q;
             }
-            cb_piston_input in = {kin->rho, kin->drho, kin->ddrho, w,
-                                  pch[CB_HEAD], pch[CB_FOOT], e->p[3]};
             cb_piston_forces f;
-            /* geometry checked at model build, states finite by construction */
-            cb_status st = cb_piston_force_balance_trusted(&e->geom, &in, friction ? &e->fr : NULL, &f, NULL);
+            /* geometry checked at model build, states finite by construction;
+             * = cb_piston_force_balance_trusted with e->fr (cof_eval) */
+            cb_status st = cb_piston_force_balance_step(&e->geom, &m->fstep[k], w, pch[CB_HEAD],
+                                                        pch[CB_FOOT], e->p[3],
+                                                        friction ? &e->fp : NULL, &f);
             if (st != CB_OK) {
                 /* a lock with almost no net load is an unloaded piston at a
                  * load reversal, not self-locking: like lift-off, it

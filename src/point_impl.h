@@ -161,6 +161,7 @@ typedef struct point_eval {
     cb_piston_geometry geom;
     point_friction frb, fpb;
     cb_piston_friction fr;
+    cb_piston_friction_prep fp; /* the same friction for the hot loop */
     /* state */
     double p[4];         /* [1..3] */
     double omega;
