@@ -75,16 +75,24 @@
  * CB_ROOT_ATOL_PA. 1e-7 of the pressure (0.05 mbar at 500 bar) plus 10 Pa
  * is two orders below the 0.01 bar resolution of the reported pressures and
  * of a bench gauge, so the reported results do not depend on it; the power
- * balance then closes to ~1e-7 of the input power. Tighter would cost a pass
+ * balance then closes to a few 1e-7 of the input power (worst 4e-7 over the
+ * reference maps, forward and reverse). Tighter would cost a pass
  * over the lobe at most points (the secant gains several digits a pass from
  * its lossless-slope start) and buy nothing a user can see. */
 #define CB_ROOT_RTOL 1e-7
 #define CB_ROOT_ATOL_PA 10.0
 
 /* Converged also when the correction the next secant step would make is
- * below this share of the tolerance: the pass it would cost cannot move the
- * result by more than a tenth of the tolerance. */
-#define CB_ROOT_PREDICT_SHARE 0.1
+ * below this share of the tolerance: the iterate just evaluated is then
+ * within that share of the tolerance from the root (the secant converges
+ * superlinearly, so its predicted correction is the iterate's error to
+ * first order), and the pass the step would cost cannot move the result by
+ * more. 0.3 since the speed work (0.1 before): measured 3.48 passes a
+ * point alone instead of 3.73, 2.94 instead of 3.02 over the reference
+ * 41 x 41 map; the worst power-balance residual over the reference maps
+ * went from 1.4e-7 to 3.9e-7 of the input power (1.0 would save another
+ * 0.3 pass a point alone but let it reach 1.2e-6). */
+#define CB_ROOT_PREDICT_SHARE 0.3
 
 /* Iteration cap of the root search (passes over the lobe, two of them
  * spent on the starting points). Bisection from the widest bracket

@@ -9,14 +9,18 @@
  * whenever a step leaves it, and geometric steps outward until a sign change
  * is found.
  *
- * Not Brent's method (GSL's gsl_root_fsolver_brent), measured: Brent needs
- * a bracket before it starts, and from the same two starting points and
- * the same tolerance it takes more passes over the lobe. Over the 41 x 41
- * reference map (50..400 bar x 2..80 L/min, 1 deg): 3.54 passes a point
- * with this search and map-neighbour guesses, 5.02 with Brent on the
- * bracket this search finds (4.11 with Brent stopped on its step instead of
- * its bracket width); points solved alone 4.11 against 5.35 (4.96). Each
- * pass is the whole cost of a point, so Brent would be 15-40 % slower, for
+ * Not Brent's method (GSL's gsl_root_fsolver_brent), measured before the
+ * speed work: Brent needs a bracket before it starts, and from the same
+ * two starting points and the same tolerance it takes more passes over the
+ * lobe. Over the 41 x 41 reference map (50..400 bar x 2..80 L/min, 1 deg):
+ * 3.54 passes a point with this search and map-neighbour guesses, 5.02
+ * with Brent on the bracket this search finds (4.11 with Brent stopped on
+ * its step instead of its bracket width); points solved alone 4.11
+ * against 5.35 (4.96). Since then the second point's slope carries the
+ * first pass's friction (friction_slope_factor), the map's guess comes
+ * from two neighbours and the predicted-correction test is looser
+ * (CB_ROOT_PREDICT_SHARE): 2.94 passes a map point, 3.48 alone. Each pass
+ * is the whole cost of a point, so Brent would be slower still, for
  * the same results within the tolerance. */
 #include <math.h>
 
