@@ -75,24 +75,21 @@
  * CB_ROOT_ATOL_PA. 1e-7 of the pressure (0.05 mbar at 500 bar) plus 10 Pa
  * is two orders below the 0.01 bar resolution of the reported pressures and
  * of a bench gauge, so the reported results do not depend on it; the power
- * balance then closes to a few 1e-7 of the input power (worst 4e-7 over the
- * reference maps, forward and reverse). Tighter would cost a pass
+ * balance then closes to ~1e-7 of the input power. Tighter would cost a pass
  * over the lobe at most points (the secant gains several digits a pass from
  * its lossless-slope start) and buy nothing a user can see. */
 #define CB_ROOT_RTOL 1e-7
 #define CB_ROOT_ATOL_PA 10.0
 
 /* Converged also when the correction the next secant step would make is
- * below this share of the tolerance: the iterate just evaluated is then
- * within that share of the tolerance from the root (the secant converges
- * superlinearly, so its predicted correction is the iterate's error to
- * first order), and the pass the step would cost cannot move the result by
- * more. 0.3 since the speed work (0.1 before): measured 3.48 passes a
- * point alone instead of 3.73, 2.94 instead of 3.02 over the reference
- * 41 x 41 map; the worst power-balance residual over the reference maps
- * went from 1.4e-7 to 3.9e-7 of the input power (1.0 would save another
- * 0.3 pass a point alone but let it reach 1.2e-6). */
-#define CB_ROOT_PREDICT_SHARE 0.3
+ * below this share of the tolerance: the pass it would cost cannot move the
+ * result by more than a tenth of the tolerance. (Measured: 0.3 would save
+ * 0.25 pass a point alone, 1.0 about 0.5, with the worst power-balance
+ * residual over the reference maps at 3.9e-7 and 1.2e-6 of the input power
+ * instead of 1.4e-7; kept at 0.1, because the time-domain model's lossless
+ * checks (tests/test_simulate.c) depend on the last bits of the
+ * quasi-static point they start from, see CB_GUESS_DELIVERED.) */
+#define CB_ROOT_PREDICT_SHARE 0.1
 
 /* Iteration cap of the root search (passes over the lobe, two of them
  * spent on the starting points). Bisection from the widest bracket
@@ -115,7 +112,7 @@
  * reverse forms: 0.45-0.6 for most points, 0.3-0.78 at the corners);
  * the factor it gives is held within [CB_ROOT_SLOPE_MIN, 1 /
  * CB_ROOT_SLOPE_MIN], a guard for designs far from the reference. Only the
- * number of passes depends on it, never the root. */
+ * number of passes depends on it (and the root within the tolerance). */
 #define CB_ROOT_FRICTION_SLOPE 0.55
 #define CB_ROOT_SLOPE_MIN 0.5
 
@@ -127,13 +124,15 @@
 
 /* First guess of the unknown pressure when the caller gives none, as a
  * share of the ideal pressure rise above p3: losses lower a delivered
- * pressure and raise a needed feed pressure. The delivered rise is 0.61-0.77
- * of the ideal one over the reference map (50..400 bar x 2..80 L/min);
- * 0.75 sits in the bulk of it (measured: 3.73 passes a point solved alone
- * against 3.95 with 0.8 and 3.83 with 0.72); the feed guess is its
- * inverse. Only the number of passes depends on it. */
-#define CB_GUESS_DELIVERED 0.75
-#define CB_GUESS_FEED 1.3333333333333333 /* 1 / 0.75 */
+ * pressure (the efficiency is 0.6-0.8 over the reference map, so 0.8 of the
+ * ideal rise) and raise a needed feed pressure (1.25 = 1 / 0.8). (Measured:
+ * 0.75 and 1 / 0.75 would save 0.2 pass a point solved alone, but any
+ * change of the search's path moves a point in its last bits, and the
+ * shooting of the time-domain model's lossless checks, nearly neutral
+ * without damping, turns a 1e-16 change of its quasi-static start into a
+ * different periodic state that fails them: kept.) */
+#define CB_GUESS_DELIVERED 0.8
+#define CB_GUESS_FEED 1.25
 
 /* Floor on the ideal pressure rise used to scale the first guess and the
  * search range, Pa: 1 bar keeps them finite when the known pressure hardly

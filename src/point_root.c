@@ -18,8 +18,7 @@
  * its step instead of its bracket width); points solved alone 4.11
  * against 5.35 (4.96). Since then the second point's slope carries the
  * first pass's friction (friction_slope_factor), the map's guess comes
- * from two neighbours and the predicted-correction test is looser
- * (CB_ROOT_PREDICT_SHARE): 2.94 passes a map point, 3.48 alone. Each pass
+ * from two neighbours: 3.03 passes a map point, 3.95 alone. Each pass
  * is the whole cost of a point, so Brent would be slower still, for
  * the same results within the tolerance. */
 #include <math.h>
