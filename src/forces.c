@@ -188,10 +188,45 @@ static fb_result fb_fill(fb_solution *sol, double r, double ah, double bh,
     return FB_OK;
 }
 
+/* The solve without friction (every coefficient 0), the first of every
+ * state: fb_solve's arithmetic with mu = 0 written out (no tilt, no bore
+ * friction moments: G(R) = cos(phi) R), so that it costs one division
+ * instead of fb_solve's square root and walk. The same numbers as
+ * fb_solve(st, 0, 0, 0, ...). */
+static inline fb_result fb_solve_frictionless(const fb_state *st, fb_solution *sol,
+                                              double *diag)
+{
+    const double dk = st->lh - st->lf;
+    if (!(dk < -CB_FORCES_MIN_WEDGE * st->span)) {
+        *diag = dk;
+        return FB_LOCKED_WEDGE;
+    }
+    const double cpsi = st->cphi;
+    if (!(cpsi > CB_FORCES_MIN_GAIN)) {
+        *diag = cpsi;
+        return FB_LOCKED_GAIN;
+    }
+    if (!(st->b > 0.0)) {
+        *diag = 0.0;
+        return FB_LIFTOFF;
+    }
+    const double idk = 1.0 / dk;
+    const double spsi = st->sphi;
+    const double r = st->b / cpsi;
+    sol->r = r;
+    sol->nh = ((st->lf * spsi) * idk) * r + (-st->lf * st->m_at * idk);
+    sol->nf = (-(st->lh * spsi) * idk) * r + (st->lh * st->m_at * idk);
+    sol->cpsi = cpsi;
+    sol->spsi = spsi;
+    sol->q = 0.0;
+    return FB_OK;
+}
+
 /* One solve with given coefficients.  On FB_LOCKED_GAIN *gain_out is the
  * offending slope; on FB_LIFTOFF it is G(0). */
-static fb_result fb_solve(const fb_state *st, double mu_rb, double mu_h,
-                          double mu_f, fb_solution *sol, double *diag)
+static inline fb_result fb_solve(const fb_state *st, double mu_rb, double mu_h,
+                                 double mu_f, double hint_nh, double hint_nf,
+                                 fb_solution *sol, double *diag)
 {
     /* sin gamma (< 1 checked by the caller); no tilt when the roller does
      * not spin (omega = 0: direction undefined, kinetic model gives 0). */
@@ -228,6 +263,23 @@ static fb_result fb_solve(const fb_state *st, double mu_rb, double mu_h,
         return fb_fill(sol, st->b / cpsi, ah, bh, af, bf, cpsi, spsi, q);
     }
 
+    /* The common case without the walk: when every piece of G rises
+     * (cos psi outweighs both friction terms whatever their signs) G has
+     * at most one root, and with B above G(0) it lies on R > 0. The
+     * reactions' signs of the previous solve (hint_nh, hint_nf: the
+     * frictionless one) give the piece to try; if the root found there has
+     * those signs it is the root, the one the walk finds (to round-off).
+     * Otherwise, the walk. */
+    const double rise = cpsi - fabs(wh * ah) - fabs(wf * af);
+    if (rise > CB_FORCES_MIN_GAIN && hint_nh != 0.0 && hint_nf != 0.0 &&
+        st->b > wh * fabs(bh) + wf * fabs(bf)) {
+        const double sh = hint_nh > 0.0 ? 1.0 : -1.0, sf = hint_nf > 0.0 ? 1.0 : -1.0;
+        const double gain = cpsi + wh * sh * ah + wf * sf * af;
+        const double r = (st->b - wh * sh * bh - wf * sf * bf) / gain;
+        if (r > 0.0 && (ah * r + bh) * sh >= 0.0 && (af * r + bf) * sf >= 0.0)
+            return fb_fill(sol, r, ah, bh, af, bf, cpsi, spsi, q);
+    }
+
     /* Kinks of G on R > 0, sorted. */
     double t[2];
     int nt = 0;
@@ -260,7 +312,7 @@ static fb_result fb_solve(const fb_state *st, double mu_rb, double mu_h,
         const double mid = last ? 2.0 * left + 1.0 : 0.5 * (left + t[i]);
         const double gain = cpsi + wh * sgn(ah * mid + bh) * ah +
                             wf * sgn(af * mid + bf) * af;
-        gain_min = fmin(gain_min, gain);
+        gain_min = gain < gain_min ? gain : gain_min; /* fmin, inlined: finite */
         const bool at_left_ok = (i == 0) ? (b == g_left) : false;
         if (last) {
             /* the branch that carries large cam forces */
@@ -276,14 +328,14 @@ static fb_result fb_solve(const fb_state *st, double mu_rb, double mu_h,
         }
         const double g_right = g_left + gain * (t[i] - left);
         if (fabs(gain) <= CB_FORCES_MIN_GAIN) {
-            if (b >= fmin(g_left, g_right) && b <= fmax(g_left, g_right))
+            if (b >= (g_left < g_right ? g_left : g_right) && b <= (g_left < g_right ? g_right : g_left))
                 roots += 2; /* flat piece at the load: indeterminate */
         } else if (gain > 0.0 ? ((b > g_left || at_left_ok) && b <= g_right)
                               : ((b < g_left || at_left_ok) && b >= g_right)) {
             r = left + (b - g_left) / gain;
             roots++;
         }
-        g_min = fmin(g_min, g_right);
+        g_min = g_right < g_min ? g_right : g_min;
         left = t[i];
         g_left = g_right;
     }
@@ -307,6 +359,15 @@ static cb_status fb_fail(cb_piston_forces *out, cb_piston_regime regime,
     out->regime = regime;
     return cb_error_set(err, status, "piston force balance: %s = %g (bound %g)",
                         what, value, bound);
+}
+
+/* The point solver's friction coefficient: the prepared family's value
+ * scaled, capped (as its callback cof_eval was). */
+static inline double fb_cof(const friction_prep *p, const cb_friction_family *f, double mu,
+                            double scale, double cap, double speed, double load)
+{
+    const double cof = scale * friction_prep_eval(p, f, mu, speed, load);
+    return cof < cap ? cof : cap; /* fmin(cap, cof), NaN too */
 }
 
 static inline bool fb_pos(double x) { return isfinite(x) && x > 0.0; }
@@ -372,10 +433,30 @@ cb_status cb_piston_check(const cb_piston_geometry *g,
     return CB_OK;
 }
 
-cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
-                                          const cb_piston_input *in,
-                                          const cb_piston_friction *fr,
-                                          cb_piston_forces *out, cb_error *err)
+void cb_piston_step_init(cb_piston_step *k, const cb_piston_geometry *g,
+                         double rho, double drho, double ddrho)
+{
+    k->rho = rho;
+    k->drho = drho;
+    k->ddrho = ddrho;
+    k->s = sqrt(rho * rho + drho * drho); /* no overflow at these scales */
+    const double inv_s = 1.0 / k->s;
+    k->cphi = rho * inv_s;
+    k->sphi = drho * inv_s;
+    k->lh = rho - g->guide_head_radius_m;
+    k->lf = rho - g->guide_foot_radius_m;
+    k->srb = k->s / g->roller_radius_m + 1.0;
+}
+
+/* The balance, for both entries: the kinematic constants from k (or
+ * computed from in when k is NULL: the same expressions), friction from
+ * the callbacks of fr or, when fp is given, from the prepared families
+ * (inlined, so that the three evaluations overlap). Always inlined into
+ * the two entries, which therefore compile to specialised code. */
+static inline __attribute__((always_inline)) cb_status
+fb_balance(const cb_piston_geometry *g, const cb_piston_input *in,
+           const cb_piston_step *k, const cb_piston_friction *fr,
+           const cb_piston_friction_prep *fp, cb_piston_forces *out, cb_error *err)
 {
     const double rho = in->rho_m, drho = in->drho_m, w = in->omega_rads;
     const double m = g->mass_kg;
@@ -383,18 +464,21 @@ cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
     const double f_hyd = in->p_head_pa * g->area_annulus_m2 +
                          in->p_foot_pa * g->area_foot_m2 -
                          in->p_case_pa * g->area_head_m2;
-    const double s = sqrt(rho * rho + drho * drho); /* no overflow at these scales */
+    cb_piston_step kk;
+    if (!k) {
+        cb_piston_step_init(&kk, g, rho, drho, in->ddrho_m);
+        k = &kk;
+    }
     const double v = drho * w;
     const double m_ar = m * (in->ddrho_m - rho) * w2;
 
     fb_state st;
-    const double inv_s = 1.0 / s;
-    st.cphi = rho * inv_s;
-    st.sphi = drho * inv_s;
+    st.cphi = k->cphi;
+    st.sphi = k->sphi;
     st.s_w = sgn(w);
     st.s_v = sgn(v);
-    st.lh = rho - g->guide_head_radius_m;
-    st.lf = rho - g->guide_foot_radius_m;
+    st.lh = k->lh;
+    st.lf = k->lf;
     st.span = g->guide_head_radius_m - g->guide_foot_radius_m;
     st.m_at = 2.0 * m * drho * w2;
     st.b = f_hyd - m_ar;
@@ -403,22 +487,23 @@ cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
     st.r_pin = g->pin_radius_m;
     st.r_r = g->roller_radius_m;
 
-    const double speed_rb = g->pin_radius_m * fabs(w) * (s / g->roller_radius_m + 1.0);
+    const double speed_rb = g->pin_radius_m * fabs(w) * k->srb;
     const double speed_pb = fabs(v);
     const double area_rb = 2.0 * g->pin_radius_m * g->roller_length_m;
     const double area_h = g->head_diameter_m * g->guide_head_length_m;
     const double area_f = g->foot_diameter_m * g->guide_foot_length_m;
 
     double mu_rb = 0.0, mu_h = 0.0, mu_f = 0.0, diag = 0.0;
-    const bool has_rb = fr && fr->cof_rb, has_pb = fr && fr->cof_pb;
+    const bool has_rb = fp || (fr && fr->cof_rb), has_pb = fp || (fr && fr->cof_pb);
     fb_solution sol;
-    fb_result res = fb_solve(&st, mu_rb, mu_h, mu_f, &sol, &diag);
+    fb_result res = fb_solve_frictionless(&st, &sol, &diag);
 
     if (res == FB_OK && (has_rb || has_pb)) {
-        const int passes = fr->iterations < 1 ? 1 : fr->iterations;
+        const int passes = fp ? 1 : fr->iterations < 1 ? 1 : fr->iterations;
         for (int k = 0; k < passes && res == FB_OK; k++) {
             if (has_rb) {
-                mu_rb = fr->cof_rb(fr->ctx_rb, speed_rb, sol.r / area_rb);
+                mu_rb = fp ? fb_cof(fp->rb, fp->rb_family, fp->mu, fp->rb_scale, fp->cap, speed_rb, sol.r / area_rb)
+                           : fr->cof_rb(fr->ctx_rb, speed_rb, sol.r / area_rb);
                 if (!fb_nonneg(mu_rb))
                     return fb_fail(out, CB_PISTON_INVALID, f_hyd, err, CB_ERR_RANGE,
                                    "cof_rb callback value", mu_rb, 0.0);
@@ -429,8 +514,13 @@ cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
                                    mu_rb * g->pin_radius_m / g->roller_radius_m, 1.0);
             }
             if (has_pb) {
-                mu_h = fr->cof_pb(fr->ctx_pb, speed_pb, fabs(sol.nh) / area_h);
-                mu_f = fr->cof_pb(fr->ctx_pb, speed_pb, fabs(sol.nf) / area_f);
+                if (fp) {
+                    mu_h = fb_cof(fp->pb, fp->pb_family, fp->mu, fp->pb_scale, fp->cap, speed_pb, fabs(sol.nh) / area_h);
+                    mu_f = fb_cof(fp->pb, fp->pb_family, fp->mu, fp->pb_scale, fp->cap, speed_pb, fabs(sol.nf) / area_f);
+                } else {
+                    mu_h = fr->cof_pb(fr->ctx_pb, speed_pb, fabs(sol.nh) / area_h);
+                    mu_f = fr->cof_pb(fr->ctx_pb, speed_pb, fabs(sol.nf) / area_f);
+                }
                 if (!fb_nonneg(mu_h))
                     return fb_fail(out, CB_PISTON_INVALID, f_hyd, err, CB_ERR_RANGE,
                                    "cof_pb callback value (head guide)", mu_h, 0.0);
@@ -438,7 +528,7 @@ cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
                     return fb_fail(out, CB_PISTON_INVALID, f_hyd, err, CB_ERR_RANGE,
                                    "cof_pb callback value (foot guide)", mu_f, 0.0);
             }
-            res = fb_solve(&st, mu_rb, mu_h, mu_f, &sol, &diag);
+            res = fb_solve(&st, mu_rb, mu_h, mu_f, sol.nh, sol.nf, &sol, &diag);
         }
     }
     switch (res) {
@@ -487,4 +577,22 @@ cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
     out->hydraulic_force_n = f_hyd;
     out->regime = CB_PISTON_CONTACT;
     return CB_OK;
+}
+
+cb_status cb_piston_force_balance_trusted(const cb_piston_geometry *g,
+                                          const cb_piston_input *in,
+                                          const cb_piston_friction *fr,
+                                          cb_piston_forces *out, cb_error *err)
+{
+    return fb_balance(g, in, NULL, fr, NULL, out, err);
+}
+
+cb_status cb_piston_force_balance_step(const cb_piston_geometry *g,
+                                       const cb_piston_step *k, double omega,
+                                       double p_head, double p_foot, double p_case,
+                                       const cb_piston_friction_prep *fp,
+                                       cb_piston_forces *out)
+{
+    const cb_piston_input in = {k->rho, k->drho, k->ddrho, omega, p_head, p_foot, p_case};
+    return fb_balance(g, &in, k, NULL, fp, out, NULL);
 }

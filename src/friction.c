@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "csv.h"
+#include "friction_impl.h"
 
 /* ---------------------------------------------------------------------
  * Helpers
@@ -345,14 +346,62 @@ double cb_friction_family_eval(const cb_friction_family *f, double s,
     size_t k = 0; /* p_k <= p* < p_{k+1} */
     while (k + 2 < n && f->p_star_pa[k + 1] <= p_star_pa)
         ++k;
-    const double mu0 = cb_friction_curve_eval(&f->curve[k], s);
+    const cb_friction_curve *c0 = &f->curve[k], *c1 = &f->curve[k + 1];
     if (p_star_pa == f->p_star_pa[k])
-        return mu0;
-    const double mu1 = cb_friction_curve_eval(&f->curve[k + 1], s);
+        return cb_friction_curve_eval(c0, s);
+    double mu0, mu1;
+    if (c0->type == cb_friction_parametric && c1->type == cb_friction_parametric &&
+        c0->data.parametric.s_stribeck == c1->data.parametric.s_stribeck &&
+        c0->data.parametric.delta == c1->data.parametric.delta) {
+        /* two parametric curves with the same transition (the default
+         * roller/bushing family): their exp term is the same number, so
+         * it is evaluated once -- the same values, bit for bit, at half
+         * the cost of the hot spot of a map */
+        const cb_stribeck_params *a = &c0->data.parametric, *b = &c1->data.parametric;
+        const double as = fabs(s);
+        const double e = exp(-stribeck_power(as / a->s_stribeck, a->delta));
+        mu0 = a->mu_coulomb + (a->mu_static - a->mu_coulomb) * e;
+        if (a->k_viscous != 0.0)
+            mu0 += a->k_viscous * as;
+        mu1 = b->mu_coulomb + (b->mu_static - b->mu_coulomb) * e;
+        if (b->k_viscous != 0.0)
+            mu1 += b->k_viscous * as;
+    } else {
+        mu0 = cb_friction_curve_eval(c0, s);
+        mu1 = cb_friction_curve_eval(c1, s);
+    }
     /* linear in log10(p*) */
     const double w = log(p_star_pa / f->p_star_pa[k]) /
                      log(f->p_star_pa[k + 1] / f->p_star_pa[k]);
     return mu0 + w * (mu1 - mu0);
+}
+
+void friction_prep_init(friction_prep *p, const cb_friction_family *f)
+{
+    memset(p, 0, sizeof *p);
+    if (!f || f->n == 0 || f->n > CB_FRICTION_FAMILY_MAX)
+        return;
+    const size_t n = f->n;
+    for (size_t i = 0; i < n; i++) {
+        const cb_friction_curve *c = &f->curve[i];
+        if (c->type != cb_friction_parametric ||
+            c->data.parametric.s_stribeck != f->curve[0].data.parametric.s_stribeck ||
+            c->data.parametric.delta != f->curve[0].data.parametric.delta)
+            return;
+    }
+    p->n = n;
+    p->inv_s_stribeck = 1.0 / f->curve[0].data.parametric.s_stribeck;
+    p->delta = f->curve[0].data.parametric.delta;
+    for (size_t i = 0; i < n; i++) {
+        const cb_stribeck_params *c = &f->curve[i].data.parametric;
+        p->p_star[i] = f->p_star_pa[i];
+        p->log_p[i] = log(f->p_star_pa[i]);
+        p->inv_log_step[i] = i + 1 < n ? 1.0 / log(f->p_star_pa[i + 1] / f->p_star_pa[i]) : 0.0;
+        p->mu_c[i] = c->mu_coulomb;
+        p->amp[i] = c->mu_static - c->mu_coulomb;
+        p->k[i] = c->k_viscous;
+    }
+    p->fast = 1;
 }
 
 double cb_friction_sommerfeld(double mu_pas, double speed_ms, double p_star_pa)

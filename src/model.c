@@ -37,6 +37,7 @@ void cb_model_free(cb_model *m)
             free(m->sw[r][s].weight);
             free(m->sw[r][s].fraction);
         }
+    free(m->fstep);
     cb_tables_free(m->t);
     free(m);
 }
@@ -66,6 +67,8 @@ static cb_status setup_friction(cb_model *m, cb_error *err)
     } else {
         cb_friction_default_piston_bore(&m->pb);
     }
+    friction_prep_init(&m->rb_prep, &m->rb);
+    friction_prep_init(&m->pb_prep, &m->pb);
     return CB_OK;
 }
 
@@ -378,6 +381,14 @@ cb_status cb_model_create(const cb_design *d, double step, cb_model **out,
         }
     }
     find_dead_centres(m);
+    m->fstep = malloc((size_t)m->steps * sizeof *m->fstep);
+    if (!m->fstep) {
+        cb_model_free(m);
+        return cb_error_set(err, CB_ERR_NOMEM, "out of memory");
+    }
+    for (int k = 0; k < m->steps; k++)
+        cb_piston_step_init(&m->fstep[k], &m->geom, m->t->kin[k].rho, m->t->kin[k].drho,
+                            m->t->kin[k].ddrho);
     st = setup_valves(m);
     if (st == CB_OK)
         st = setup_groove_drops(m);

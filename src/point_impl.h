@@ -94,7 +94,12 @@
 
 /* Converged also when the correction the next secant step would make is
  * below this share of the tolerance: the pass it would cost cannot move the
- * result by more than a tenth of the tolerance. */
+ * result by more than a tenth of the tolerance. (Measured: 0.3 would save
+ * 0.25 pass a point alone, 1.0 about 0.5, with the worst power-balance
+ * residual over the reference maps at 3.9e-7 and 1.2e-6 of the input power
+ * instead of 1.4e-7; kept at 0.1, because the time-domain model's lossless
+ * checks (tests/test_simulate.c) depend on the last bits of the
+ * quasi-static point they start from, see CB_GUESS_DELIVERED.) */
 #define CB_ROOT_PREDICT_SHARE 0.1
 
 /* Iteration cap of the root search (passes over the lobe, two of them
@@ -111,6 +116,17 @@
  * step in ~12 steps. */
 #define CB_ROOT_EXPAND 2.0
 
+/* The friction correction of the lossless slope for the second starting
+ * point (src/point_root.c, friction_slope_factor): the share of the
+ * friction and bearing torque of the first pass that grows with the
+ * unknown pressure. Fitted over the reference maps (forward, inverse and
+ * reverse forms: 0.45-0.6 for most points, 0.3-0.78 at the corners);
+ * the factor it gives is held within [CB_ROOT_SLOPE_MIN, 1 /
+ * CB_ROOT_SLOPE_MIN], a guard for designs far from the reference. Only the
+ * number of passes depends on it (and the root within the tolerance). */
+#define CB_ROOT_FRICTION_SLOPE 0.55
+#define CB_ROOT_SLOPE_MIN 0.5
+
 /* Second starting point when the Newton step from the first is degenerate
  * (not finite, or no move): x0 (1 + CB_ROOT_NUDGE_REL) + CB_ROOT_NUDGE_PA,
  * far above the residual's round-off, small against any working pressure. */
@@ -120,7 +136,12 @@
 /* First guess of the unknown pressure when the caller gives none, as a
  * share of the ideal pressure rise above p3: losses lower a delivered
  * pressure (the efficiency is 0.6-0.8 over the reference map, so 0.8 of the
- * ideal rise) and raise a needed feed pressure (1.25 = 1 / 0.8). */
+ * ideal rise) and raise a needed feed pressure (1.25 = 1 / 0.8). (Measured:
+ * 0.75 and 1 / 0.75 would save 0.2 pass a point solved alone, but any
+ * change of the search's path moves a point in its last bits, and the
+ * shooting of the time-domain model's lossless checks, nearly neutral
+ * without damping, turns a 1e-16 change of its quasi-static start into a
+ * different periodic state that fails them: kept.) */
 #define CB_GUESS_DELIVERED 0.8
 #define CB_GUESS_FEED 1.25
 
@@ -142,6 +163,7 @@
 typedef struct point_friction {
     const cb_friction_family *family;
     double mu, scale;
+    const friction_prep *prep; /* the family prepared (model_impl.h) */
 } point_friction;
 
 /* Everything one pass at a trial state needs and produces. Built by
@@ -157,6 +179,7 @@ typedef struct point_eval {
     cb_piston_geometry geom;
     point_friction frb, fpb;
     cb_piston_friction fr;
+    cb_piston_friction_prep fp; /* the same friction for the hot loop */
     /* state */
     double p[4];         /* [1..3] */
     double omega;
