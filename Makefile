@@ -77,6 +77,7 @@ check: build
 
 bench: build
 	./$(BUILD)/camboost_bench
+	@bash bench/sweep_ranks.sh ./$(BUILD)/camboost .
 
 # install: configure the build for PREFIX, build, install (cmake --install).
 PREFIX  ?= /usr/local

@@ -311,7 +311,7 @@ static void sweep_throughput(void)
             t[rep] = now() - t0;
             cb_sweep_free(&r);
         }
-        const double tm = median(t, 3);
+        const double tm = minimum(t, 3);
         printf("  %d thread%s  %8.1f designs/s  %8.2f ms per design (wall)\n", threads[k],
                threads[k] == 1 ? " " : "s", s.samples / tm, 1e3 * tm / s.samples);
     }
