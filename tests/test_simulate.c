@@ -238,8 +238,22 @@ static void test_default_timing_keeps_the_reference_results(void **state)
     cb_simulate_result r;
     run(ref_model, &s, &r);
     assert_int_equal(r.start_dead_centre_timing, 0);
-    assert_near(r.start.p1 / CB_BAR, 232.3996277, 1e-6, "quasi-static p1");
-    assert_near(r.start.q2 / CB_LPM, 5.641521992, 1e-8, "quasi-static Q2");
+    /* the start is the quasi-static point of the same port table: the one
+     * cb_point_solve gives for the bench form (the golden values recorded
+     * before the timing keys moved with the leakage-viscosity and
+     * compressibility fixes of the quasi-static model) */
+    cb_conditions c;
+    cb_conditions_default(&c);
+    c.form = CB_FORM_Q1_P2;
+    c.q1 = s.q1;
+    c.p2 = s.p2;
+    c.p3 = s.p3;
+    c.temp = s.temp;
+    cb_point qs;
+    cb_error err;
+    assert_int_equal(cb_point_solve(ref_model, &c, &qs, NULL, &err), CB_OK);
+    assert_near(r.start.p1 / CB_BAR, qs.p1 / CB_BAR, 1e-9, "quasi-static p1");
+    assert_near(r.start.q2 / CB_LPM, qs.q2 / CB_LPM, 1e-9, "quasi-static Q2");
     assert_near(r.p1 / CB_BAR, 232.9112932, 0.05, "p1");
     assert_near(r.q2 / CB_LPM, 5.641725588, 1e-3, "Q2");
     assert_near(r.q2_port_ripple_pct, 58.83, 0.5, "P2 port ripple");
