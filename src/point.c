@@ -72,6 +72,21 @@ cb_status cb_conditions_check(const cb_model *m, const cb_conditions *c,
         return cb_error_set_range(err, CB_ERR_RANGE, "conditions.temp_c", c->temp - CB_ZERO_CELSIUS_K,
                                   m->fluid.p.t_min_k - CB_ZERO_CELSIUS_K,
                                   m->fluid.p.t_max_k - CB_ZERO_CELSIUS_K, "conditions.temp_c: %s", e.message);
+    /* A booster needs D_M / D_P = A_annulus / A_foot >= 1: below 1 the
+     * lossless machine lowers the pressure (p2 - p3 = r (p1 - p3)) and the
+     * eq. 14 efficiency, which counts the P3 feed as free, exceeds 1. The
+     * same design turned the other way (a reducer: P2 feeds, P1 delivers)
+     * raises the pressure and is a valid machine. The bound on the foot
+     * diameter: A_foot <= A_head / 2, d_foot <= d_head / sqrt 2. */
+    const double ratio = m->t->area_annulus / m->t->area_foot;
+    if (!c->reverse && !(ratio >= 1.0)) {
+        const double dmax = m->d.head_diameter / sqrt(2.0);
+        return cb_error_set_range(err, CB_ERR_GEOMETRY, "piston.foot_diameter_mm",
+                                  m->d.foot_diameter / CB_MM, 0.0, dmax / CB_MM,
+                                  "displacement ratio D_M/D_P = %.4g is below 1: used as a booster the machine would lower the pressure (p2 - p3 = %.4g (p1 - p3)); [piston] foot_diameter_mm = %g must be at most %.4g mm (head_diameter_mm %g / sqrt 2) for a booster, or run the machine reversed as a reducer",
+                                  ratio, ratio, m->d.foot_diameter / CB_MM, dmax / CB_MM,
+                                  m->d.head_diameter / CB_MM);
+    }
     if (!(c->p3 >= 0.0 && c->p3 <= 1000e5))
         return cb_error_set_range(err, CB_ERR_RANGE, "conditions.p3_bar", c->p3 / bar, 0.0, 1000.0,
                                   "conditions.p3_bar %g bar is out of range [0, 1000] bar", c->p3 / bar);

@@ -612,6 +612,46 @@ static void test_ratio_below_one_is_counterproductive(void **state)
     assert_true(first_ok_ratio - last_cp_ratio < 0.05); /* crossing within a 1-bar step */
 }
 
+/* A displacement ratio D_M/D_P = A_a/A_f below 1 (foot 20 mm in a 24.6 mm
+ * head: r = 0.513) cannot boost: the lossless law p2 - p3 = r (p1 - p3)
+ * lowers the pressure, and eq. 14 (which counts the P3 feed as free) would
+ * report an efficiency above 1. Used as a booster it is refused before any
+ * solve, naming the key, its value and the largest foot diameter that gives
+ * r >= 1 (d_head / sqrt 2); turned the other way (a reducer: P2 feeds, P1
+ * delivers) the same machine raises the pressure, p1 > p2, and is solved. */
+static void test_displacement_ratio_below_one_is_refused_as_a_booster(void **state)
+{
+    (void)state;
+    cb_design d;
+    cb_design_reference(&d);
+    d.foot_diameter = 20.0 * CB_MM;
+    cb_error err = {0};
+    cb_model *m = NULL;
+    assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+    const double r = area_ratio(&d);
+    assert_true(r < 1.0);
+    const cb_conditions c = booster(200, 20, 20);
+    cb_point p;
+    assert_int_equal(cb_point_solve(m, &c, &p, NULL, &err), CB_ERR_GEOMETRY);
+    assert_contains(err.message, "D_M/D_P");
+    assert_string_equal(err.param, "piston.foot_diameter_mm");
+    assert_true(err.has_value && err.has_range);
+    assert_rel(err.value, 20.0, 1e-12);
+    assert_rel(err.max, d.head_diameter / CB_MM / sqrt(2.0), 1e-12);
+    /* the bound is the right one: at the largest foot diameter r = 1 */
+    cb_design edge = d;
+    edge.foot_diameter = err.max * CB_MM;
+    assert_rel(area_ratio(&edge), 1.0, 1e-12);
+    /* the same machine as a reducer boosts from P2 to P1 */
+    const cb_conditions rc = reducer(100, 20, 20);
+    const cb_point q = solve_with(m, &rc, NULL);
+    if (q.status == CB_POINT_OK || q.status == CB_POINT_COUNTERPRODUCTIVE)
+        assert_true(q.p1 > q.p2);
+    else
+        fail_msg("reducer with r = %g: status %s (%s)", r, cb_point_status_name(q.status), q.reason);
+    cb_model_free(m);
+}
+
 /* With p3 = 0 at 60 L/min (1700 rpm) the drop into the filling chambers
  * takes them below the cavitation pressure (vapour pressure 0.2 bar abs =
  * -0.81 bar gauge): cavitating, min_chamber_pressure reported at p_cav (the
@@ -1286,6 +1326,7 @@ int main(void)
         cmocka_unit_test(test_feed_flow_continuity_sets_the_speed),
         cmocka_unit_test(test_high_flow_low_pressure_is_inoperable),
         cmocka_unit_test(test_ratio_below_one_is_counterproductive),
+        cmocka_unit_test(test_displacement_ratio_below_one_is_refused_as_a_booster),
         cmocka_unit_test(test_low_p3_cavitates_and_min_p3_is_the_threshold),
         cmocka_unit_test(test_reference_point_magnitudes),
         cmocka_unit_test(test_compressibility_flow_is_eq13_at_the_switch_volumes),
