@@ -184,6 +184,56 @@ static void fill_outputs(point_eval *e, cb_point *p)
     p->liftoff_steps = e->liftoff;
 }
 
+/* Two pressures in bar with the fewest decimals (2 to 6) that tell them
+ * apart, so that "x below y" never reads "-0.81 below -0.81". */
+static void two_pressures(double a, double b, char *sa, char *sb, size_t n)
+{
+    for (int d = 2; d <= 6; d++) {
+        snprintf(sa, n, "%.*f", d, a / CB_BAR);
+        snprintf(sb, n, "%.*f", d, b / CB_BAR);
+        if (strcmp(sa, sb) != 0)
+            return;
+    }
+}
+
+/* Why a point cavitates and what helps, from the lowest pressure of the
+ * chambers filling from each port (the quasi-static value, which below
+ * p_cav is the suction the flow would need). A chamber filling from P3
+ * sits at p3 minus its drop: raising p3 to min_p3 helps, and min_p3 is
+ * then above p3. A chamber filling from the feed port P1 (P2 reversed)
+ * sits at the feed pressure minus the drop of the feed passages: p3 does
+ * not enter, and what helps is less flow (speed) or wider passages. The
+ * worst port is named first; P3 is advised too whenever it cavitates. */
+static void cavitation_reason(const point_eval *e, double min_p3, char *buf, size_t n)
+{
+    int worst = 0;
+    for (int k = 1; k <= 3; k++)
+        if (e->min_fill_port[k] < e->p_cav && (!worst || e->min_fill_port[k] < e->min_fill_port[worst]))
+            worst = k;
+    char text[512], sa[32], sb[32];
+    if (!worst) { /* not reached: min_fill < p_cav is the minimum over the ports */
+        snprintf(text, sizeof text, "a filling chamber falls below the cavitation pressure");
+    } else {
+        two_pressures(e->min_fill_port[worst], e->p_cav, sa, sb, sizeof sa);
+        const double p3 = e->p[3];
+        /* the advised p3 rounded up at the printed precision: "at least" holds */
+        const double advise = ceil(min_p3 / CB_BAR * 100.0) / 100.0;
+        const int p3_helps = e->min_fill_port[3] < e->p_cav && advise * CB_BAR > p3;
+        char more[64] = "";
+        if (p3_helps)
+            snprintf(more, sizeof more, "%s %.2f bar", worst == 3 ? "; raise p3 to at least" : "; P3 chambers need p3 >=", advise);
+        if (worst == 3)
+            snprintf(text, sizeof text, "a chamber filling from P3 would need %s bar, below the cavitation pressure %s bar%s",
+                     sa, sb, more);
+        else
+            snprintf(text, sizeof text, "a chamber filling from P%d would need %s bar (cavitation at %s bar): the P%d passages drop %.1f bar; less flow or wider passages help, p3 does not%s",
+                     worst, sa, sb, worst, (e->p[worst] - e->min_fill_port[worst]) / CB_BAR, more);
+    }
+    const size_t len = strlen(text) < n ? strlen(text) : n - 1;
+    memcpy(buf, text, len);
+    buf[len] = '\0';
+}
+
 /* A point the model cannot run (inoperable) or could not settle
  * (not_converged): the given quantities echoed, the unknown ones zero (an
  * inoperable machine delivers nothing at p3), volumes balanced, no trial
@@ -246,6 +296,63 @@ static void zero_point(cb_point *p, const cb_conditions *c)
     p->q2 = c->q2;
 }
 
+/* The search for the unknown pressure of conditions c (checked) on e
+ * (initialised for c, its arrays set): bounds, first guess, lossless slope,
+ * the root search. */
+typedef struct point_search {
+    int unknown_p2, unknown_delivered;
+    double x_min, x_max;
+    point_root rc;
+    point_root_result rr;
+} point_search;
+
+static void search(const cb_model *m, const cb_conditions *c, point_eval *e, point_search *s)
+{
+    /* Which pressure is unknown, and is it the delivered one? */
+    s->unknown_p2 = c->form == CB_FORM_P1_Q1 || c->form == CB_FORM_Q2_P1;
+    s->unknown_delivered = s->unknown_p2 != (e->dir == 1);
+    const int unknown_p2 = s->unknown_p2, unknown_delivered = s->unknown_delivered;
+    const double r = m->t->area_annulus / m->t->area_foot;
+    const double known = unknown_p2 ? c->p1 : c->p2;
+    /* ideal value of the unknown pressure: zero mean torque of the lossless
+     * machine, (p1 - p3) D_M = (p2 - p3) D_P with D_M / D_P = r */
+    const double ideal = unknown_p2 ? c->p3 + r * (known - c->p3)
+                                    : c->p3 + (known - c->p3) / r;
+    const double span = fmax(ideal - c->p3, CB_SPAN_MIN_PA);
+    /* losses lower a delivered pressure and raise a needed feed pressure */
+    const double g0 = unknown_delivered ? CB_GUESS_DELIVERED : CB_GUESS_FEED;
+    /* lossless slope of the mean torque in the unknown pressure: the
+     * port's kinematic coefficient (dT/dp_k = K_k, the case term cancels) */
+    const double slope = (unknown_delivered ? -1.0 : 1.0) * e->sign *
+                         m->k_port[unknown_p2 ? 1 : 0];
+    s->rc = (point_root){e, unknown_delivered ? -1.0 : 1.0, {0, 0}, 0, 0, 0};
+    s->x_min = c->p3;
+    s->x_max = c->p3 + CB_SEARCH_SPANS * span + CB_SEARCH_MARGIN_PA;
+    const double x0 = c->guess > c->p3 && c->guess < s->x_max ? c->guess : c->p3 + g0 * span;
+    s->rr = point_find_root(&s->rc, s->x_min, s->x_max, x0, slope);
+}
+
+/* The lowest p3 that keeps the chambers filling from P3 above p_cav, one
+ * fixed-point step beyond e's first-order value p_cav + max_drop3: the
+ * drops grow with p3 (the oil's density and viscosity at p3), so the point
+ * solved again at that p3 gives the threshold to ~(d drop / d p3)^2 of the
+ * rise (1e-3 of it over the reference map, where one step moves it by
+ * ~0.1 %). The first-order value when that solve does not settle. */
+static double min_p3_refined(const cb_model *m, const cb_conditions *c, const point_eval *e)
+{
+    const double first = e->p_cav + e->max_drop3;
+    cb_conditions c2 = *c;
+    c2.p3 = first;
+    c2.guess = c->form == CB_FORM_P1_Q1 || c->form == CB_FORM_Q2_P1 ? e->p[2] : e->p[1];
+    if (cb_conditions_check(m, &c2, NULL) != CB_OK)
+        return first;
+    point_eval e2;
+    point_eval_init(&e2, m, &c2);
+    point_search s;
+    search(m, &c2, &e2, &s);
+    return s.rr == POINT_ROOT_OK ? fmax(first, e2.p_cav + e2.max_drop3) : first;
+}
+
 cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
                          cb_point *p, cb_point_angles *angles, cb_error *err)
 {
@@ -259,23 +366,6 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
     point_eval_init(&e, m, c);
     p->viscosity = e.nu;
     p->density = e.rho;
-
-    /* Which pressure is unknown, and is it the delivered one? */
-    const int unknown_p2 = c->form == CB_FORM_P1_Q1 || c->form == CB_FORM_Q2_P1;
-    const int unknown_delivered = unknown_p2 != (e.dir == 1);
-    const double r = m->t->area_annulus / m->t->area_foot;
-    const double known = unknown_p2 ? c->p1 : c->p2;
-    /* ideal value of the unknown pressure: zero mean torque of the lossless
-     * machine, (p1 - p3) D_M = (p2 - p3) D_P with D_M / D_P = r */
-    const double ideal = unknown_p2 ? c->p3 + r * (known - c->p3)
-                                    : c->p3 + (known - c->p3) / r;
-    const double span = fmax(ideal - c->p3, CB_SPAN_MIN_PA);
-    /* losses lower a delivered pressure and raise a needed feed pressure */
-    const double g0 = unknown_delivered ? CB_GUESS_DELIVERED : CB_GUESS_FEED;
-    /* lossless slope of the mean torque in the unknown pressure: the
-     * port's kinematic coefficient (dT/dp_k = K_k, the case term cancels) */
-    const double slope = (unknown_delivered ? -1.0 : 1.0) * e.sign *
-                         m->k_port[unknown_p2 ? 1 : 0];
 
     const int n = m->steps;
     double *q[4] = {NULL, NULL, NULL, NULL};
@@ -291,10 +381,12 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
         e.q_in[k] = q[k];
     e.rec = angles;
 
-    point_root rc = {&e, unknown_delivered ? -1.0 : 1.0, {0, 0}, 0, 0, 0};
-    const double x_max = c->p3 + CB_SEARCH_SPANS * span + CB_SEARCH_MARGIN_PA;
-    const double x0 = c->guess > c->p3 && c->guess < x_max ? c->guess : c->p3 + g0 * span;
-    const point_root_result rr = point_find_root(&rc, c->p3, x_max, x0, slope);
+    point_search srch;
+    search(m, c, &e, &srch);
+    const point_root rc = srch.rc;
+    const point_root_result rr = srch.rr;
+    const int unknown_p2 = srch.unknown_p2, unknown_delivered = srch.unknown_delivered;
+    const double x_max = srch.x_max;
     p->iterations = e.sweeps;
     cb_status out = CB_OK;
     /* A feed pressure high enough to drive the delivery makes the leakage
@@ -346,9 +438,8 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
         point_record_angles(&e, angles, q);
     if (e.min_fill < e.p_cav) {
         p->status = CB_POINT_CAVITATING;
-        snprintf(p->reason, sizeof p->reason,
-                 "a filling chamber reaches %.2f bar, below the cavitation pressure %.2f bar; raise p3 to at least %.2f bar",
-                 p->min_chamber_pressure / CB_BAR, e.p_cav / CB_BAR, p->min_p3 / CB_BAR);
+        const double min_p3 = e.min_fill_port[3] < e.p_cav ? min_p3_refined(m, c, &e) : p->min_p3;
+        cavitation_reason(&e, min_p3, p->reason, sizeof p->reason);
     } else if (e.dir == 0 ? p->p2 < p->p1 : p->q1 < p->q2) {
         p->status = CB_POINT_COUNTERPRODUCTIVE;
         snprintf(p->reason, sizeof p->reason, "%s",

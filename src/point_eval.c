@@ -126,6 +126,8 @@ static int sweep(point_eval *e)
     double torque = 0.0, rb = 0.0, pb = 0.0, fr_sum = 0.0;
     double throttle[4] = {0};
     e->min_fill = INFINITY;
+    for (int k = 0; k < 4; k++)
+        e->min_fill_port[k] = INFINITY;
     e->max_drop3 = 0.0;
     e->liftoff = 0;
     e->locked = 0;
@@ -148,6 +150,7 @@ static int sweep(point_eval *e)
                 throttle[port] += dp * q;
                 if (q > 0.0) {
                     e->min_fill = fmin(e->min_fill, pch[c]);
+                    e->min_fill_port[port] = fmin(e->min_fill_port[port], pch[c]);
                     if (port == 3)
                         e->max_drop3 = fmax(e->max_drop3, dp);
                 }

@@ -156,6 +156,7 @@ typedef struct point_eval {
     double torque, throttle[4], fric_rb, fric_pb;
     double bearing_moment, fr_mean, fa;
     double min_fill, max_drop3;
+    double min_fill_port[4]; /* [1..3] lowest filling-chamber pressure per port */
     int liftoff, locked, locked_step;
     char why[160];
     double *q_in[4];     /* optional per-step port flows (lobe period) */

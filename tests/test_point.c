@@ -678,6 +678,82 @@ static void test_low_p3_cavitates_and_min_p3_is_the_threshold(void **state)
     assert_status(&b, CB_POINT_CAVITATING);
 }
 
+/* The two numbers of a cavitation reason, "would need A bar" and "... B
+ * bar" (the cavitation pressure), and the advised p3 after `advice` (or
+ * NAN): parsed from the text, since the text is what the user acts on. */
+static void parse_cavitation(const char *reason, double *need, double *cav, const char *advice,
+                             double *p3)
+{
+    const char *a = strstr(reason, "would need ");
+    if (!a || sscanf(a, "would need %lf bar", need) != 1)
+        fail_msg("no \"would need A bar\" in \"%s\"", reason);
+    const char *b = strstr(a, "cavitation");
+    b = b ? strpbrk(b, "-0123456789") : NULL;
+    if (!b || sscanf(b, "%lf", cav) != 1)
+        fail_msg("no cavitation pressure in \"%s\"", reason);
+    *p3 = NAN;
+    const char *c = advice ? strstr(reason, advice) : NULL;
+    if (c && sscanf(c + strlen(advice), "%lf", p3) != 1)
+        fail_msg("no p3 after \"%s\" in \"%s\"", advice, reason);
+}
+
+/* A cavitation advice never contradicts itself. Chambers filling from P3
+ * (p3 = 0, 60 L/min) sit at p3 minus their drop: the reason advises a p3
+ * above the given one, and at the advised p3 (as printed) the point no
+ * longer cavitates; the chamber's need is printed below the cavitation
+ * pressure, with as many digits as it takes to tell them apart (0.001 bar
+ * below the threshold, where two decimals would print the same -0.81). A
+ * chamber filling from P1 through a 1 mm P1 channel sits at p1 minus the
+ * P1 drop: raising p3 does not help (20 -> 60 bar, still cavitating), so
+ * the reason advises no p3 and says what does help, less flow (8 L/min
+ * no longer cavitates). */
+static void test_cavitation_advice_is_true(void **state)
+{
+    (void)state;
+    double need, cav, p3;
+    const cb_conditions c0 = booster(200, 60, 0);
+    const cb_point p = solve(&c0);
+    assert_status(&p, CB_POINT_CAVITATING);
+    parse_cavitation(p.reason, &need, &cav, "raise p3 to at least ", &p3);
+    assert_true(need < cav);
+    assert_true(p3 > c0.p3 / CB_BAR);
+    const cb_conditions c1 = booster(200, 60, p3);
+    const cb_point q = solve(&c1);
+    if (q.status == CB_POINT_CAVITATING)
+        fail_msg("at the advised p3 = %g bar the point still cavitates: %s", p3, q.reason);
+    /* just below the threshold: the need and the cavitation pressure differ as printed */
+    const cb_conditions c2 = booster(200, 60, p.min_p3 / CB_BAR - 0.001);
+    const cb_point r = solve(&c2);
+    assert_status(&r, CB_POINT_CAVITATING);
+    parse_cavitation(r.reason, &need, &cav, "raise p3 to at least ", &p3);
+    if (!(need < cav))
+        fail_msg("\"%s\" does not read as below", r.reason);
+    assert_true(p3 > c2.p3 / CB_BAR);
+
+    cb_design d = ref_design;
+    d.port[0].channel_diameter = 1.0 * CB_MM;
+    cb_model *m = NULL;
+    cb_error err = {0};
+    assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+    const double p3s[2] = {20.0, 60.0};
+    for (int i = 0; i < 2; i++) {
+        const cb_conditions c = booster(200, 20, p3s[i]);
+        const cb_point s = solve_with(m, &c, NULL);
+        assert_status(&s, CB_POINT_CAVITATING);
+        assert_contains(s.reason, "filling from P1");
+        assert_contains(s.reason, "p3 does not");
+        if (strstr(s.reason, "raise p3"))
+            fail_msg("p3 %g bar: \"%s\" advises raising p3", p3s[i], s.reason);
+        parse_cavitation(s.reason, &need, &cav, NULL, &p3);
+        assert_true(need < cav);
+    }
+    const cb_conditions less = booster(200, 8, 20);
+    const cb_point t = solve_with(m, &less, NULL);
+    if (t.status == CB_POINT_CAVITATING)
+        fail_msg("less flow should help: %s", t.reason);
+    cb_model_free(m);
+}
+
 /* The paper's test point (§4: 200 bar, 20 L/min, p3 20 bar, 50 degC) is a
  * working point, and its numbers are what a designer expects:
  * pressure ratio below the ideal 3.036 and above 1.5; efficiency below the
@@ -1328,6 +1404,7 @@ int main(void)
         cmocka_unit_test(test_ratio_below_one_is_counterproductive),
         cmocka_unit_test(test_displacement_ratio_below_one_is_refused_as_a_booster),
         cmocka_unit_test(test_low_p3_cavitates_and_min_p3_is_the_threshold),
+        cmocka_unit_test(test_cavitation_advice_is_true),
         cmocka_unit_test(test_reference_point_magnitudes),
         cmocka_unit_test(test_compressibility_flow_is_eq13_at_the_switch_volumes),
         cmocka_unit_test(test_inverse_forms_reproduce_the_forward_solution),
