@@ -259,6 +259,9 @@ static cb_status compare_run(const cb_model *m, const cb_bench *b, unsigned loss
         } else {
             o->status = p.status;
             snprintf(o->reason, sizeof o->reason, "%s", p.reason);
+            o->warnings = p.warnings;
+            o->warned = p.warnings != 0;
+            memcpy(o->warning_names, p.warning_names, sizeof o->warning_names);
             if (point_included(&p) && isfinite(p.p2) && isfinite(p.q2)) {
                 o->included = 1;
                 o->p2_sim = p.p2;

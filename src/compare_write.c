@@ -57,6 +57,11 @@ static const cb_field compare_point_fields[] = {
      .flags = CB_FIELD_NO_CSV | CB_FIELD_OMIT_EMPTY},
     {.name = "included", .unit = "", .description = "counted in the statistics (ok, counterproductive or cavitating)",
      .type = CB_FIELD_BOOL, .offset = offsetof(cb_compare_point, included), .flags = CB_FIELD_NO_CSV},
+    {.name = "outside_fit_range", .unit = "", .type = CB_FIELD_BOOL, .offset = offsetof(cb_compare_point, warned),
+     .description = "the simulation carries warnings: it leaves the fitted ranges (docs/model.md §9.9)"},
+    {.name = "warnings", .unit = "", .type = CB_FIELD_TEXT, .offset = offsetof(cb_compare_point, warning_names),
+     .flags = CB_FIELD_NO_CSV,
+     .description = "the simulation's warnings, comma-separated (as in camboost point --json); empty: none"},
 };
 
 const cb_field_table cb_compare_point_fields = {

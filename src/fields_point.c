@@ -106,6 +106,14 @@ static const cb_field point_fields[] = {
      .type = CB_FIELD_REAL, .get = viscosity_cst, .format = "%.4f"},
     CB_F_REAL(cb_point, density, "oil_density_kgm3", "kg/m3", 1.0, "%.3f", ALL, "oil density at the point"),
     CB_F_INT(cb_point, liftoff_steps, "liftoff_steps", SOLVED, "grid steps where a roller left the cam"),
+    {.name = "warnings", .unit = "", .type = CB_FIELD_TEXT, .offset = offsetof(cb_point, warning_names),
+     .flags = CB_FIELD_NO_CSV,
+     .description = "where the point leaves the fitted ranges (pressure, speed, roller_bushing_load, "
+                    "roller_bushing_sommerfeld, piston_bore_load, piston_bore_sommerfeld, "
+                    "multiple_solutions), comma-separated; empty: none (docs/model.md §9.9)"},
+    {.name = "warning_text", .unit = "", .type = CB_FIELD_TEXT, .offset = offsetof(cb_point, warning_text),
+     .flags = CB_FIELD_NO_CSV | CB_FIELD_OMIT_EMPTY,
+     .description = "each warning with its value and bound, \"; \"-separated"},
 };
 
 const cb_field_table cb_point_fields = {

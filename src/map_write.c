@@ -70,6 +70,9 @@ static const cb_field map_fields[] = {
     MLOSS(compress_foot, "compress_foot_w", "compressibility of the foot dead volumes"),
     MREAL(power_in, "power_in_w", "W", 1.0, "%.3f", "sum of p Q over the ports where flow enters"),
     MREAL(power_out, "power_out_w", "W", 1.0, "%.3f", "sum of p Q over the ports where flow leaves"),
+    {.name = "warnings", .unit = "", .type = CB_FIELD_INT, .offset = offsetof(cb_point, warning_count),
+     .description = "number of warnings: where the point leaves the fitted ranges (camboost point --json "
+                    "names them; docs/model.md §9.9)"},
     {.name = "region", .unit = "", .type = CB_FIELD_TEXT, .text = region_text,
      .description = "operating region (cb_point_region): valid, counter-productive, "
                     "inoperable, cavitating or not converged"},

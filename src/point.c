@@ -448,6 +448,7 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
     } else {
         p->status = CB_POINT_OK;
     }
+    point_warnings(&e, p, 0u, NULL);
 done:
     p->temp = c->temp;
     for (int k = 1; k <= 3; k++)

@@ -17,8 +17,9 @@
  * the contact's Sommerfeld number and load, scaled, capped at CB_COF_MAX. */
 static double cof_eval(void *ctx, double speed, double load)
 {
-    const point_friction *f = ctx;
+    point_friction *f = ctx;
     const double s = cb_friction_sommerfeld(f->mu, speed, load);
+    point_friction_track(f, s, load);
     return fmin(CB_COF_MAX, f->scale * cb_friction_family_eval(f->family, s, load));
 }
 
@@ -41,8 +42,10 @@ void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c)
     e->nu_factor = cb_leak_ring(1.0, 1.0, e->nu0, m->d.leak_exponent);
     e->p_cav = cb_fluid_cavitation_pressure(&m->fluid);
     if (e->losses & CB_LOSS_FRICTION) {
-        e->frb = (point_friction){&m->rb, e->mu, m->d.rb_scale};
-        e->fpb = (point_friction){&m->pb, e->mu, m->d.pb_scale};
+        e->frb = (point_friction){.family = &m->rb, .mu = e->mu, .scale = m->d.rb_scale,
+                                  .p_work = point_friction_work_load(&m->rb)};
+        e->fpb = (point_friction){.family = &m->pb, .mu = e->mu, .scale = m->d.pb_scale,
+                                  .p_work = point_friction_work_load(&m->pb)};
         e->fr = (cb_piston_friction){cof_eval, cof_eval, &e->frb, &e->fpb, 1};
     }
 }
@@ -128,6 +131,8 @@ static int sweep(point_eval *e)
     e->min_fill = INFINITY;
     for (int k = 0; k < 4; k++)
         e->min_fill_port[k] = INFINITY;
+    point_friction_track_reset(&e->frb);
+    point_friction_track_reset(&e->fpb);
     e->max_drop3 = 0.0;
     e->liftoff = 0;
     e->locked = 0;

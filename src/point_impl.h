@@ -131,6 +131,9 @@
 typedef struct point_friction {
     const cb_friction_family *family;
     double mu, scale;
+    /* what the last pass asked of the curves (src/point_warn.c): the
+     * largest p*, and the largest S at a working load (p* >= p_work) */
+    double p_work, p_max, s_max;
 } point_friction;
 
 /* Everything one pass at a trial state needs and produces. Built by
@@ -188,6 +191,29 @@ typedef struct point_residual_flags {
  * the known flow, one pass over the lobe. On a flag the value is 0 and
  * meaningless. The pass leaves its state in e (and in e->rec, e->q_in). */
 double point_residual(point_eval *e, double x, point_residual_flags *o);
+
+/* ---- warnings (src/point_warn.c) ------------------------------------------ */
+
+/* The load above which a contact counts as working for the S range: the
+ * family's lowest load node, or CB_WARN_P_WORK_PA for a one-curve family. */
+double point_friction_work_load(const cb_friction_family *f);
+
+/* Reset the pass's record of what it asked of the curves. */
+void point_friction_track_reset(point_friction *f);
+
+/* Record one coefficient asked of f at p* `load` and Sommerfeld number s. */
+static inline void point_friction_track(point_friction *f, double s, double load)
+{
+    if (load > f->p_max)
+        f->p_max = load;
+    if (load >= f->p_work && s > f->s_max)
+        f->s_max = s;
+}
+
+/* Fill p->warnings, warning_count, warning_names and warning_text from the
+ * solved state e (the accepted iterate) and p's outputs; `extra` adds bits
+ * found by the caller (CB_WARN_MULTIPLE_SOLUTIONS) with their clause. */
+void point_warnings(const point_eval *e, cb_point *p, unsigned extra, const char *extra_text);
 
 /* ---- the root search -------------------------------------------------------- */
 

@@ -183,7 +183,7 @@ static void test_csv_holds_known_errors_and_excluded_point(void **state)
     assert_null(strstr(csv, "inf"));
     const char *want = "line,p1_bar,q1_lpm,p3_bar,temp_c,p2_measured_bar,q2_measured_lpm,"
                        "p2_simulated_bar,q2_simulated_lpm,pressure_error_pct,flow_error_pct,"
-                       "speed_rpm,status\n";
+                       "speed_rpm,status,outside_fit_range\n";
     assert_memory_equal(csv, want, strlen(want));
     const int cl = column(csv, "line"), cp = column(csv, "pressure_error_pct"),
               cq = column(csv, "flow_error_pct"), cs = column(csv, "status"),

@@ -35,7 +35,9 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "camboost/units.h"
 #include "camboost/camboost.h"
@@ -754,6 +756,118 @@ static void test_cavitation_advice_is_true(void **state)
     cb_model_free(m);
 }
 
+/* The number after `key` in a warning clause (the value), and the one
+ * after "above " that follows it (the bound). */
+static void parse_clause(const char *text, const char *key, double *value, double *bound)
+{
+    const char *a = strstr(text, key);
+    if (!a || sscanf(a + strlen(key), "%lf", value) != 1)
+        fail_msg("no \"%s<number>\" in \"%s\"", key, text);
+    const char *b = strstr(a, "above ");
+    b = b ? strpbrk(b, "0123456789") : NULL;
+    if (!b || sscanf(b, "%lf", bound) != 1)
+        fail_msg("no bound after \"%s\" in \"%s\"", key, text);
+}
+
+/* A piston/bore friction file with one curve up to S = s_top (m). */
+static void write_pb_file(const char *path, double s_top)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "p_star_mpa,s,cof\n1,1e-13,0.12\n1,1e-12,0.10\n1,%g,0.06\n", s_top);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* Points outside the ranges the sub-models were fitted or checked for keep
+ * their status and carry warnings, each clause with a value on the far
+ * side of its bound (as printed):
+ *  - the reference point (200 bar, 20 L/min) and the 80 L/min corner at
+ *    200 bar: none;
+ *  - p1 2000 bar: p2 above the lossless machine's highest port pressure at
+ *    twice the rated 200 bar (20 + r (400 - 20) = 1260 bar), and the
+ *    roller/bushing load beyond the 60 MPa top node of its family: still
+ *    a solved status, two warnings, names in bit order;
+ *  - 100 L/min at 300 bar: the block speed above 4 x the rated 20 L/min's
+ *    ideal speed (4 x 572.7 rpm, from D_M of cb_design_summarize);
+ *  - a piston/bore curve whose data end at S = 1e-10 m (the piston's
+ *    working S reaches ~1e-8 m at 20 L/min): its S warning; the same curve
+ *    extended to 1e-3 m: none;
+ *  - an inoperable point (50 bar, 80 L/min): none (nothing was solved). */
+static void test_warnings_mark_points_outside_the_fitted_ranges(void **state)
+{
+    (void)state;
+    double v, b;
+    const cb_conditions c_ref = booster(200, 20, 20), c_corner = booster(200, 80, 20);
+    const cb_point ref = solve(&c_ref), corner = solve(&c_corner);
+    assert_int_equal(ref.warnings, 0);
+    assert_int_equal(ref.warning_count, 0);
+    assert_string_equal(ref.warning_names, "");
+    assert_string_equal(ref.warning_text, "");
+    assert_int_equal(corner.warnings, 0);
+
+    const cb_conditions c_hi = booster(2000, 20, 20);
+    const cb_point hi = solve(&c_hi);
+    assert_true(hi.status == CB_POINT_OK || hi.status == CB_POINT_COUNTERPRODUCTIVE ||
+                hi.status == CB_POINT_CAVITATING);
+    assert_int_equal(hi.warnings, CB_WARN_PRESSURE | CB_WARN_RB_LOAD);
+    assert_int_equal(hi.warning_count, 2);
+    assert_string_equal(hi.warning_names, "pressure,roller_bushing_load");
+    parse_clause(hi.warning_text, "p2 ", &v, &b);
+    const double r = area_ratio(&ref_design), pr = 2.0 * ref_design.rated_pressure / CB_BAR;
+    assert_rel(b, 20.0 + r * (pr - 20.0), 1e-3);
+    assert_rel(v, hi.p2 / CB_BAR, 1e-3);
+    assert_true(v > b);
+    parse_clause(hi.warning_text, "p* up to ", &v, &b);
+    assert_true(v > b && b == 60.0);
+
+    cb_design_summary sum;
+    cb_error err = {0};
+    assert_int_equal(cb_design_summarize(&ref_design, 1.0 * CB_DEG, &sum, &err), CB_OK);
+    const double n_max = 4.0 * ref_design.rated_flow / sum.motor_displacement * 60.0; /* rpm */
+    const cb_conditions c_fast = booster(300, 100, 20);
+    const cb_point fast = solve(&c_fast);
+    assert_true(fast.speed_rpm > n_max);
+    assert_true(fast.warnings & CB_WARN_SPEED);
+    parse_clause(fast.warning_text, "block speed ", &v, &b);
+    assert_rel(b, n_max, 1e-3);
+    assert_true(v > b);
+
+    char path[] = "/tmp/cb_test_point_pb_XXXXXX";
+    const int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    const double tops[2] = {1e-10, 1e-3};
+    for (int i = 0; i < 2; i++) {
+        write_pb_file(path, tops[i]);
+        cb_design d = ref_design;
+        assert_int_equal(cb_design_set_text(&d, "friction.piston_bore_file", path, &err), CB_OK);
+        cb_model *m = NULL;
+        if (cb_model_create(&d, 1.0 * CB_DEG, &m, &err) != CB_OK)
+            fail_msg("model with %s: %s", path, err.message);
+        const cb_point q = solve_with(m, &c_ref, NULL);
+        if (i == 0) {
+            if (!(q.warnings & CB_WARN_PB_SOMMERFELD))
+                fail_msg("S beyond 1e-10 m not warned: \"%s\"", q.warning_text);
+            parse_clause(q.warning_text, "S up to ", &v, &b);
+            assert_true(v > b);
+            assert_rel(b, 1e-10, 1e-6);
+        } else {
+            assert_int_equal(q.warnings & CB_WARN_PB_SOMMERFELD, 0);
+        }
+        cb_model_free(m);
+    }
+    remove(path);
+
+    const cb_conditions c_dead = booster(50, 80, 20);
+    const cb_point dead = solve(&c_dead);
+    assert_status(&dead, CB_POINT_INOPERABLE);
+    assert_int_equal(dead.warnings, 0);
+    assert_string_equal(dead.warning_names, "");
+    for (int i = 0; i < CB_WARN_COUNT; i++)
+        assert_non_null(cb_point_warning_name(i));
+    assert_null(cb_point_warning_name(CB_WARN_COUNT));
+}
+
 /* The paper's test point (§4: 200 bar, 20 L/min, p3 20 bar, 50 degC) is a
  * working point, and its numbers are what a designer expects:
  * pressure ratio below the ideal 3.036 and above 1.5; efficiency below the
@@ -1405,6 +1519,7 @@ int main(void)
         cmocka_unit_test(test_displacement_ratio_below_one_is_refused_as_a_booster),
         cmocka_unit_test(test_low_p3_cavitates_and_min_p3_is_the_threshold),
         cmocka_unit_test(test_cavitation_advice_is_true),
+        cmocka_unit_test(test_warnings_mark_points_outside_the_fitted_ranges),
         cmocka_unit_test(test_reference_point_magnitudes),
         cmocka_unit_test(test_compressibility_flow_is_eq13_at_the_switch_volumes),
         cmocka_unit_test(test_inverse_forms_reproduce_the_forward_solution),

@@ -88,6 +88,9 @@ typedef struct cb_compare_point {
     double speed_rpm;           /* simulated block speed; NaN when not included */
     double pressure_error_pct;  /* eq. 15 on p2; NaN when not included */
     double flow_error_pct;      /* eq. 15 on Q2; NaN when not included */
+    unsigned warnings;          /* the simulation's CB_WARN_* bits */
+    int warned;                 /* 1: warnings != 0 (the compare.csv flag) */
+    char warning_names[160];    /* cb_point.warning_names */
 } cb_compare_point;
 
 /* min / max / mean of the signed errors of the included points (table 1).

@@ -98,6 +98,32 @@ const char *cb_loss_name(int i);
 double cb_loss_value(const cb_losses *l, int i);
 double cb_losses_total(const cb_losses *l);
 
+/* Warnings: the point keeps its status, but lies where a sub-model is an
+ * extrapolation (beyond the data an empirical curve was fitted to, or the
+ * envelope the model was built and checked for). Bits of cb_point.warnings;
+ * the rule and its bounds: docs/model.md §9.9 ("Fit ranges and warnings"). */
+enum {
+    CB_WARN_PRESSURE = 1 << 0,         /* highest port pressure above twice
+                                          the rated point's */
+    CB_WARN_SPEED = 1 << 1,            /* block speed above 4 x the rated
+                                          point's */
+    CB_WARN_RB_LOAD = 1 << 2,          /* roller/bushing p* beyond the
+                                          family's load nodes */
+    CB_WARN_RB_SOMMERFELD = 1 << 3,    /* roller/bushing S above the curve's
+                                          range */
+    CB_WARN_PB_LOAD = 1 << 4,          /* piston/bore p* beyond its nodes */
+    CB_WARN_PB_SOMMERFELD = 1 << 5,    /* piston/bore S above the range */
+    CB_WARN_MULTIPLE_SOLUTIONS = 1 << 6 /* inverse form: the forward relation
+                                          is not monotonic, more than one
+                                          pressure balances the torque */
+};
+#define CB_WARN_COUNT 7
+
+/* Name of warning bit i (0..CB_WARN_COUNT-1: "pressure", "speed",
+ * "roller_bushing_load", "roller_bushing_sommerfeld", "piston_bore_load",
+ * "piston_bore_sommerfeld", "multiple_solutions"); NULL outside. */
+const char *cb_point_warning_name(int i);
+
 typedef struct cb_point {
     cb_point_status status;
     char reason[200];          /* why, for not_converged/inoperable/cavitating */
@@ -130,6 +156,13 @@ typedef struct cb_point {
     double viscosity, density; /* oil at the point: m2/s, kg/m3 */
     int liftoff_steps;         /* grid steps where a roller left the cam */
     int iterations;            /* passes over the lobe the solve took */
+    /* outside the fitted ranges (CB_WARN_*; set at ok, counterproductive
+     * and cavitating points, 0 otherwise) */
+    unsigned warnings;         /* CB_WARN_* bits */
+    int warning_count;         /* bits set */
+    char warning_names[160];   /* their names, comma-separated, "" for none */
+    char warning_text[400];    /* one clause per warning with the value and
+                                  the bound, "; "-separated */
 } cb_point;
 
 /* Angle-resolved solution over one revolution (paper §3.5: "every quantity

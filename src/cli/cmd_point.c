@@ -139,6 +139,8 @@ int cmd_point(int argc, char **argv)
     } else if (rc == CLI_OK && o.plot_dir) {
         fprintf(stderr, "camboost: warning: point is %s: no losses picture\n", cb_point_status_name(p.status));
     }
+    if (rc == CLI_OK && p.warnings)
+        fprintf(stderr, "camboost: warning: %s\n", p.warning_text);
     if (rc == CLI_OK)
         rc = report(&o, &p, &d);
     if (ap)

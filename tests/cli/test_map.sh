@@ -48,11 +48,11 @@ if [ -f "$CSV" ] && [ "$(lines "$CSV")" -eq 21 ]; then pass; else
     fail "map.csv: want header + 20 rows, got $( [ -f "$CSV" ] && lines "$CSV" || echo 'no file')"
 fi
 head_want='p1_bar,q1_lpm,p3_bar,temp_c,status,p2_bar,q2_lpm,q3_lpm,speed_rpm,pressure_ratio,flow_ratio,efficiency,q2_ripple_pct,min_p3_bar,'
-if awk -v w="$head_want" 'NR == 1 { exit !(index($0, w) == 1 && $0 ~ /,power_in_w,power_out_w,region$/) }' "$CSV"; then pass; else
+if awk -v w="$head_want" 'NR == 1 { exit !(index($0, w) == 1 && $0 ~ /,power_in_w,power_out_w,warnings,region$/) }' "$CSV"; then pass; else
     fail "map.csv header: $(awk 'NR == 1' "$CSV")"
 fi
 # every loss column in W, each row as wide as the header
-if awk -F, 'NR == 1 { n = NF; for (i = 15; i <= NF - 3; i++) if ($i !~ /_w$/) exit 1; next }
+if awk -F, 'NR == 1 { n = NF; for (i = 15; i <= NF - 4; i++) if ($i !~ /_w$/) exit 1; next }
             NF != n { exit 1 }' "$CSV"; then pass; else
     fail "map.csv: a loss column without _w or a row of the wrong width"
 fi
