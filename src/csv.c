@@ -12,7 +12,6 @@
 #include <string.h>
 
 #define CB_CSV_LINE_MAX 4096
-#define CB_CSV_MAX_BYTES ((size_t)64 << 20) /* 64 MiB */
 #define CB_CSV_FIELDS_MAX 64
 
 static char *trim(char *s)

@@ -12,6 +12,9 @@
 
 #include "camboost/status.h"
 
+/* The largest CSV file a reader takes (cb_text_read_file's limit). */
+#define CB_CSV_MAX_BYTES ((size_t)64 << 20) /* 64 MiB */
+
 typedef struct cb_csv_column {
     const char *name;
     int required;    /* 1: must be present in the header and every row */

@@ -12,7 +12,9 @@
 #include "camboost/cam.h"
 #include "camboost/datadir.h"
 #include "camboost/units.h"
+#include "csv.h"
 #include "fields_impl.h"
+#include "ini.h"
 #include "output_impl.h"
 #include "report_impl.h"
 
@@ -143,20 +145,25 @@ static void record(cb_report *r, cb_report_study k, cb_status st, const char *ms
     r->failed++;
 }
 
-/* The first line of the bench file says it was generated for illustration. */
+/* The first line of the bench file says it was generated for illustration.
+ * Read through the bounded reader like every user file (a FIFO, a device
+ * or an endless file is refused there, never waited on); a file it
+ * refuses is no illustration, and the bench reader reports why. */
 static int illustration(const char *path)
 {
-    FILE *f = fopen(path, "r");
-    if (!f)
+    char *text;
+    size_t len;
+    if (!path[0] || cb_text_read_file(path, CB_CSV_MAX_BYTES, "a CSV file", &text, &len, NULL) != CB_OK)
         return 0;
-    char line[512];
     int yes = 0;
-    if (fgets(line, sizeof line, f) && line[0] == '#') {
-        for (char *c = line; *c; c++)
+    if (text[0] == '#') {
+        const size_t n = strcspn(text, "\n");
+        text[n] = '\0';
+        for (char *c = text; *c; c++)
             *c = (char)tolower((unsigned char)*c);
-        yes = strstr(line, "generated for illustration") != NULL;
+        yes = strstr(text, "generated for illustration") != NULL;
     }
-    fclose(f);
+    free(text);
     return yes;
 }
 
