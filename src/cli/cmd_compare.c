@@ -168,8 +168,16 @@ int cmd_compare(int argc, char **argv)
     /* Read and check everything before anything is written. */
     cb_bench b;
     if (cb_bench_load(m, o.measured, o.skip_bad, &b, &err) != CB_OK) {
+        /* the hint only where it helps: bad rows that --skip-bad leaves out
+         * with points to spare, not a file refused as a whole (a missing
+         * column, no rows, NUL bytes, not text) */
+        cb_bench b2;
+        const int rows_only = !o.skip_bad && err.status == CB_ERR_SYNTAX &&
+                              cb_bench_load(m, o.measured, 1, &b2, NULL) == CB_OK;
+        if (rows_only)
+            cb_bench_free(&b2);
         cb_model_free(m);
-        if (err.status == CB_ERR_SYNTAX && !o.skip_bad)
+        if (rows_only)
             return cli_fail(CLI_USAGE, "%s (--skip-bad to leave bad rows out)", err.message);
         return cli_fail_err(err.status == CB_ERR_NOMEM ? CLI_FAIL : CLI_USAGE, &err);
     }

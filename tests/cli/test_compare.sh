@@ -4,7 +4,8 @@
 # on two, and the same numbers in --json), the JSON carries the documented
 # keys, compare.csv has one row per point, a malformed or out-of-range row
 # fails with exit 2 naming its line and writes nothing, --skip-bad leaves it
-# out and reports the line, inoperable points are listed and excluded.
+# out and reports the line (and is hinted only where it would leave points
+# to compare), inoperable points are listed and excluded.
 #
 #   bash tests/cli/test_compare.sh CAMBOOST_BINARY SOURCE_DIR
 #
@@ -136,6 +137,22 @@ ok=1
 expect_rc "malformed, existing dir" 2 || ok=0
 [ -z "$(ls -A "$TMP/existing")" ] || { note "malformed: wrote into the existing directory: $(ls "$TMP/existing")"; ok=0; }
 done_case $ok
+
+# ---- the --skip-bad hint only for rows it would leave out ------------------
+# A file refused as a whole (no header, a missing column, no data rows, a
+# NUL byte, every row bad) gets no hint: --skip-bad would not help.
+printf '' >"$TMP/empty.csv"
+printf 'p1_bar,q1_lpm,p2_bar\n150,20,340\n' >"$TMP/nocol.csv"
+printf 'p1_bar,q1_lpm,p2_bar,q2_lpm\n' >"$TMP/norows.csv"
+printf 'p1_bar,q1_lpm,p2_bar,q2_lpm\n150,20\0,340,5.9\n120,10,270,2.9\n' >"$TMP/nul.csv"
+printf 'p1_bar,q1_lpm,p2_bar,q2_lpm\n150,x,340,5.9\n' >"$TMP/allbad.csv"
+for f in empty nocol norows nul allbad; do
+    run compare --measured "$TMP/$f.csv" -o "$TMP/${f}_out"
+    ok=1
+    expect_rc "whole-file $f" 2 || ok=0
+    grep -qF -- "--skip-bad" "$TMP/err" && { note "whole-file $f: a --skip-bad hint: $err"; ok=0; }
+    done_case $ok
+done
 
 # ---- --skip-bad: succeeds, reports the line -----------------------------
 run compare --measured "$TMP/bad.csv" -o "$TMP/skip" --skip-bad --no-plots
