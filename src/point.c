@@ -301,7 +301,7 @@ static void zero_point(cb_point *p, const cb_conditions *c)
  * the root search. */
 typedef struct point_search {
     int unknown_p2, unknown_delivered;
-    double x_min, x_max;
+    double x_min, x_max, span;
     point_root rc;
     point_root_result rr;
 } point_search;
@@ -327,6 +327,7 @@ static void search(const cb_model *m, const cb_conditions *c, point_eval *e, poi
                          m->k_port[unknown_p2 ? 1 : 0];
     s->rc = (point_root){e, unknown_delivered ? -1.0 : 1.0, {0, 0}, 0, 0, 0};
     s->x_min = c->p3;
+    s->span = span;
     s->x_max = c->p3 + CB_SEARCH_SPANS * span + CB_SEARCH_MARGIN_PA;
     const double x0 = c->guess > c->p3 && c->guess < s->x_max ? c->guess : c->p3 + g0 * span;
     s->rr = point_find_root(&s->rc, s->x_min, s->x_max, x0, slope);
@@ -351,6 +352,42 @@ static double min_p3_refined(const cb_model *m, const cb_conditions *c, const po
     point_search s;
     search(m, &c2, &e2, &s);
     return s.rr == POINT_ROOT_OK ? fmax(first, e2.p_cav + e2.max_drop3) : first;
+}
+
+/* An inverse form (the known pressure is not the feed's of a forward
+ * point): other pressures that balance the torque at the same conditions
+ * (point_root_scan). 0 when none was found; else the clause saying how
+ * many, where, and which one x was returned, into buf. */
+static int other_solutions(const cb_model *m, const cb_conditions *c, const point_search *s,
+                           double x, char *buf, size_t n)
+{
+    if (c->form == CB_FORM_P1_Q1)
+        return 0;
+    point_eval e2;
+    point_eval_init(&e2, m, c);
+    double others[3];
+    const int k = point_root_scan(&e2, s->rc.orient, s->x_min, s->x_max, s->span, x, others, 3);
+    if (k == 0)
+        return 0;
+    int below = 0;
+    for (int i = 0; i < k && i < 3; i++)
+        below += others[i] < x;
+    const char *name = s->unknown_p2 ? "p2" : "p1";
+    char list[96] = "";
+    for (int i = 0; i < k && i < 3; i++) {
+        const size_t used = strlen(list);
+        snprintf(list + used, sizeof list - used, "%s%.1f", i ? ", " : "", others[i] / CB_BAR);
+    }
+    char rank[48];
+    if (below == 0)
+        snprintf(rank, sizeof rank, "the lowest");
+    else if (below == k)
+        snprintf(rank, sizeof rank, "the highest");
+    else
+        snprintf(rank, sizeof rank, "number %d from the lowest", below + 1);
+    snprintf(buf, n, "forward relation not monotonic: %d values of %s balance the torque here; %s = %.2f bar is %s, the other%s near %s%s bar",
+             k + 1, name, name, x / CB_BAR, rank, k > 1 ? "s" : "", list, k > 3 ? ", ..." : "");
+    return 1;
 }
 
 cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
@@ -430,6 +467,10 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
         report_unsolved(p, c, &e, unknown_p2);
         goto done;
     }
+    /* before the record and the classification: the scan has its own
+     * eval, e keeps the accepted iterate's state */
+    char multiple[200];
+    const int several = other_solutions(m, c, &srch, unknown_p2 ? e.p[2] : e.p[1], multiple, sizeof multiple);
     point_port_flows(&e, q);
     /* the ripple of a flow and of its negative are the same */
     p->q1_ripple_pct = cb_ripple_pct(q[1], (size_t)n);
@@ -448,7 +489,15 @@ cb_status cb_point_solve(const cb_model *m, const cb_conditions *c,
     } else {
         p->status = CB_POINT_OK;
     }
-    point_warnings(&e, p, 0u, NULL);
+    if (several) {
+        /* said in the reason too: the point's one answer is one of several */
+        char text[sizeof p->reason + sizeof multiple + 2];
+        snprintf(text, sizeof text, "%s%s%s", p->reason, p->reason[0] ? "; " : "", multiple);
+        const size_t len = strlen(text) < sizeof p->reason ? strlen(text) : sizeof p->reason - 1;
+        memcpy(p->reason, text, len);
+        p->reason[len] = '\0';
+    }
+    point_warnings(&e, p, several ? CB_WARN_MULTIPLE_SOLUTIONS : 0u, several ? multiple : NULL);
 done:
     p->temp = c->temp;
     for (int k = 1; k <= 3; k++)

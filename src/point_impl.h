@@ -242,6 +242,14 @@ typedef struct point_root {
 point_root_result point_find_root(point_root *r, double x_min, double x_max,
                                   double x0, double slope);
 
+/* Scan g (orient as in point_root) over [x_min, x_max] for roots other than
+ * `root` (the one the search returned): grid steps scaled by `span` (the
+ * ideal rise), each sign change refined. Returns how many were found and
+ * puts up to max_others of them, rising, in others. Overwrites e's state:
+ * give it an eval of its own (point_eval_init, no arrays). */
+int point_root_scan(point_eval *e, double orient, double x_min, double x_max, double span,
+                    double root, double *others, int max_others);
+
 /* ---- the angle-resolved record -------------------------------------------- */
 
 /* Complete the per-step port flows the last pass recorded (kinematic and

@@ -133,3 +133,90 @@ point_root_result point_find_root(point_root *r, double x_min, double x_max,
     }
     return POINT_ROOT_NO_CONVERGENCE;
 }
+
+/* ---- more than one root (inverse forms) ------------------------------------
+ *
+ * The root search returns one root of g. Where the forward relation is not
+ * monotonic (friction that grows faster with pressure than the drive: p2
+ * rises with p1, peaks and falls), a known delivered pressure is reached at
+ * two or more feed pressures, and the root found depends on the first
+ * guess. The scan evaluates g on a grid over the search range: steps of a
+ * quarter of the ideal rise up to 8 rises (where working points lie, and
+ * where two roots are closest), then steps growing by 1.25 to x_max: 32 +
+ * ~20 passes. A sign change between two grid points where the block turns
+ * is a root (a change across a point where the feed cannot turn the block
+ * is the stall boundary, not a balance); each is refined by Illinois steps
+ * to a thousandth of its cell. Two roots closer than the grid step can be
+ * missed: the scan proves non-monotonic where it reports it, not monotonic
+ * where it does not. */
+
+#define CB_SCAN_FINE_STEP 0.25   /* grid step up to CB_SCAN_FINE_SPANS, in ideal rises */
+#define CB_SCAN_FINE_SPANS 8.0
+#define CB_SCAN_GROWTH 1.25      /* beyond: each step this much longer */
+#define CB_SCAN_REFINE 12        /* Illinois steps per root found */
+
+static int scan_eval(point_eval *e, double orient, double x, double *g)
+{
+    point_residual_flags f;
+    const double v = point_residual(e, x, &f);
+    *g = orient * v;
+    return !f.no_speed && !f.locked;
+}
+
+/* A root of g in [a, b] (g(a) g(b) < 0, both valid): Illinois steps. */
+static double refine(point_eval *e, double orient, double a, double ga, double b, double gb)
+{
+    int side = 0;
+    for (int i = 0; i < CB_SCAN_REFINE; i++) {
+        const double x = (a * gb - b * ga) / (gb - ga);
+        double g;
+        if (!scan_eval(e, orient, x, &g))
+            return x;
+        if (g == 0.0)
+            return x;
+        if ((g < 0.0) == (ga < 0.0)) {
+            a = x;
+            ga = g;
+            if (side == -1)
+                gb *= 0.5;
+            side = -1;
+        } else {
+            b = x;
+            gb = g;
+            if (side == 1)
+                ga *= 0.5;
+            side = 1;
+        }
+    }
+    return (a * gb - b * ga) / (gb - ga);
+}
+
+int point_root_scan(point_eval *e, double orient, double x_min, double x_max, double span,
+                    double root, double *others, int max_others)
+{
+    int n = 0;
+    double xa = x_min, ga = 0.0;
+    int va = scan_eval(e, orient, xa, &ga);
+    double t = 0.0, step = CB_SCAN_FINE_STEP;
+    while (xa < x_max) {
+        t += step;
+        if (t > CB_SCAN_FINE_SPANS)
+            step *= CB_SCAN_GROWTH;
+        const double xb = fmin(x_max, x_min + t * span);
+        double gb;
+        const int vb = scan_eval(e, orient, xb, &gb);
+        if (va && vb && ((ga < 0.0 && gb > 0.0) || (ga > 0.0 && gb < 0.0) || gb == 0.0)) {
+            /* a root in (xa, xb]: another one unless it is the one found */
+            if (!(root >= xa && root <= xb)) {
+                const double x = gb == 0.0 ? xb : refine(e, orient, xa, ga, xb, gb);
+                if (n < max_others)
+                    others[n] = x;
+                n++;
+            }
+        }
+        xa = xb;
+        ga = gb;
+        va = vb;
+    }
+    return n;
+}

@@ -868,6 +868,64 @@ static void test_warnings_mark_points_outside_the_fitted_ranges(void **state)
     assert_null(cb_point_warning_name(CB_WARN_COUNT));
 }
 
+/* Where the forward relation is not monotonic, an inverse form says so and
+ * which solution it returned. Constructed case: both friction curves x 6
+ * (friction that outgrows the drive): at Q1 = 20 L/min the forward p2(p1)
+ * rises to ~254 bar near p1 = 500 bar and falls beyond (p2 220 bar at
+ * 700 bar), so p2 = 200 bar is delivered at two feed pressures. The
+ * bench form (Q1, p2 known) returns one, names the others, and each named
+ * one is a solution: the forward point at that p1 gives p2 = 200 bar
+ * (0.1 bar: the root is refined to ~1e-3 of its scan cell, ~15 bar).
+ * The reference design at the same form is monotonic: no such note. */
+static void test_inverse_forms_report_several_solutions(void **state)
+{
+    (void)state;
+    cb_design d = ref_design;
+    d.rb_scale = 6.0;
+    d.pb_scale = 6.0;
+    cb_model *m = NULL;
+    cb_error err = {0};
+    assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+    cb_conditions c;
+    cb_conditions_default(&c);
+    c.form = CB_FORM_Q1_P2;
+    c.q1 = 20.0 * CB_LPM;
+    c.p2 = 200.0 * CB_BAR;
+    const cb_point p = solve_with(m, &c, NULL);
+    assert_true(p.status == CB_POINT_OK || p.status == CB_POINT_COUNTERPRODUCTIVE);
+    if (!(p.warnings & CB_WARN_MULTIPLE_SOLUTIONS))
+        fail_msg("no multiple-solutions warning: p1 %g bar, \"%s\"", p.p1 / CB_BAR, p.reason);
+    assert_contains(p.reason, "not monotonic");
+    assert_contains(p.warning_text, "not monotonic");
+    int k = 0;
+    double returned = 0.0, other = 0.0;
+    const char *t = strstr(p.reason, "not monotonic: ");
+    assert_non_null(t);
+    assert_int_equal(sscanf(t, "not monotonic: %d values of p1 balance the torque here; p1 = %lf", &k, &returned), 2);
+    assert_int_equal(k, 2);
+    assert_rel(returned, p.p1 / CB_BAR, 1e-4);
+    const char *o = strstr(t, " near ");
+    assert_non_null(o);
+    assert_int_equal(sscanf(o, " near %lf", &other), 1);
+    assert_true(fabs(other - returned) > 50.0);
+    /* which one: the text says lowest or highest, and it is */
+    assert_contains(p.reason, other > returned ? "is the lowest" : "is the highest");
+    const double p1s[2] = {returned, other};
+    for (int i = 0; i < 2; i++) {
+        const cb_conditions f = booster(p1s[i], 20, 20);
+        const cb_point q = solve_with(m, &f, NULL);
+        if (!(fabs(q.p2 / CB_BAR - 200.0) < 0.1))
+            fail_msg("p1 %g bar named as a solution gives p2 %g bar, not 200", p1s[i], q.p2 / CB_BAR);
+    }
+    cb_model_free(m);
+    /* monotonic: the reference at 20 L/min, 450 bar delivered */
+    c.p2 = 450.0 * CB_BAR;
+    const cb_point r = solve(&c);
+    assert_status(&r, CB_POINT_OK);
+    assert_int_equal(r.warnings & CB_WARN_MULTIPLE_SOLUTIONS, 0);
+    assert_null(strstr(r.reason, "monotonic"));
+}
+
 /* The paper's test point (§4: 200 bar, 20 L/min, p3 20 bar, 50 degC) is a
  * working point, and its numbers are what a designer expects:
  * pressure ratio below the ideal 3.036 and above 1.5; efficiency below the
@@ -1520,6 +1578,7 @@ int main(void)
         cmocka_unit_test(test_low_p3_cavitates_and_min_p3_is_the_threshold),
         cmocka_unit_test(test_cavitation_advice_is_true),
         cmocka_unit_test(test_warnings_mark_points_outside_the_fitted_ranges),
+        cmocka_unit_test(test_inverse_forms_report_several_solutions),
         cmocka_unit_test(test_reference_point_magnitudes),
         cmocka_unit_test(test_compressibility_flow_is_eq13_at_the_switch_volumes),
         cmocka_unit_test(test_inverse_forms_reproduce_the_forward_solution),
