@@ -10,6 +10,7 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -458,6 +459,31 @@ typedef struct temp_slot {
 static temp_slot temps[TEMP_SLOTS];
 static atomic_int gnuplot_child; /* pid of a running renderer, 0 when none */
 
+/* The signals are held only in the thread that makes a temporary file, so
+ * the handler can run meanwhile in another thread of the process (an
+ * OpenMP worker, or wherever valgrind delivers it) and miss a file made
+ * but not yet registered; and the thread that made it runs on while the
+ * handler cleans up, and could make another after the walk. So: a thread
+ * makes a temporary file or starts a renderer only inside
+ * cb_output_enter/leave, and cb_output_cleanup first closes the door
+ * (`dying`: no new one) then waits for the threads inside (`creating`) to
+ * register theirs. Sequentially consistent atomics: an entering thread
+ * either sees `dying` or is seen by the cleanup as `creating`. */
+static atomic_int dying;
+static atomic_int creating;
+
+int cb_output_enter(void)
+{
+    atomic_fetch_add(&creating, 1);
+    if (atomic_load(&dying)) {
+        atomic_fetch_sub(&creating, 1);
+        return 0;
+    }
+    return 1;
+}
+
+void cb_output_leave(void) { atomic_fetch_sub(&creating, 1); }
+
 int cb_temp_register(const char *path)
 {
     for (int i = 0; i < TEMP_SLOTS; i++) {
@@ -509,6 +535,12 @@ static pthread_mutex_t locks_mutex = PTHREAD_MUTEX_INITIALIZER;
 
 void cb_output_cleanup(void)
 {
+    atomic_store(&dying, 1);
+    /* a thread between making a file and registering it finishes within
+     * microseconds; 2 s bounds the wait should one hang in the file
+     * system (nanosleep is async-signal-safe) */
+    for (int i = 0; i < 2000 && atomic_load(&creating) > 0; i++)
+        nanosleep(&(struct timespec){0, 1000000}, NULL);
     const pid_t child = (pid_t)atomic_load(&gnuplot_child);
     if (child > 0) {
         kill(child, SIGKILL);
@@ -607,10 +639,16 @@ cb_status cb_file_open(cb_file *o, const char *path, cb_error *err)
     sigset_t all, old;
     cb_output_signals(&all);
     pthread_sigmask(SIG_BLOCK, &all, &old);
+    if (!cb_output_enter()) {
+        pthread_sigmask(SIG_SETMASK, &old, NULL);
+        o->tmp[0] = '\0';
+        return cb_error_set(err, CB_ERR_FILE, "cannot write %s: the process is ending (signal)", path);
+    }
     int fd = mkstemp(o->tmp);
     const int e = errno;
     if (fd >= 0)
         o->slot = cb_temp_register(o->tmp);
+    cb_output_leave();
     pthread_sigmask(SIG_SETMASK, &old, NULL);
     if (fd < 0) {
         o->tmp[0] = '\0';

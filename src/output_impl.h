@@ -52,4 +52,11 @@ void cb_output_child(long pid);
  * registered, and around the renderer's fork. */
 void cb_output_signals(sigset_t *set);
 
+/* Around making a temporary file or starting the renderer (with the
+ * signals above held in the calling thread): enter returns 0 once
+ * cb_output_cleanup has begun (make nothing: the process is ending), else
+ * 1, and the cleanup waits for the thread to leave, its file registered. */
+int cb_output_enter(void);
+void cb_output_leave(void);
+
 #endif

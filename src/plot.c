@@ -51,7 +51,8 @@ int cb_plot_available(void)
  * to DIR/gnuplot.log, its stdout nowhere. The files are opened before the
  * fork and the signals of cb_output_cleanup are held across it, so the
  * child only calls async-signal-safe functions before exec and a signal
- * in the parent always finds the child registered. */
+ * in the parent always finds the child registered; a handler in another
+ * thread waits for that (cb_output_enter/leave). */
 static int run_gnuplot(const char *dir, const char *script, const char *expr)
 {
     char log_path[2048];
@@ -72,6 +73,14 @@ static int run_gnuplot(const char *dir, const char *script, const char *expr)
     sigset_t held, old;
     cb_output_signals(&held);
     pthread_sigmask(SIG_BLOCK, &held, &old);
+    /* no renderer once the cleanup has begun (it would write its file by
+     * name after the cleanup removed it) */
+    if (!cb_output_enter()) {
+        pthread_sigmask(SIG_SETMASK, &old, NULL);
+        close(log);
+        close(null);
+        return -1;
+    }
     const pid_t pid = fork();
     if (pid == 0) {
         for (int sig = 1; sig < NSIG; sig++)
@@ -86,6 +95,7 @@ static int run_gnuplot(const char *dir, const char *script, const char *expr)
     }
     if (pid > 0)
         cb_output_child(pid);
+    cb_output_leave();
     pthread_sigmask(SIG_SETMASK, &old, NULL);
     close(log);
     close(null);

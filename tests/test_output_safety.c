@@ -4,6 +4,7 @@
  * the removal of temporary files on a signal, the output directory lock
  * between processes, and pictures that are complete or absent. */
 #include <errno.h>
+#include <pthread.h>
 #include <fcntl.h>
 #include <setjmp.h>
 #include <signal.h>
@@ -241,28 +242,110 @@ static void test_two_writers_never_mix(void **state)
 
 /* cb_output_cleanup (what the CLI's signal handler calls) removes every
  * temporary file still open and nothing else; the writers can still be
- * aborted afterwards. */
+ * aborted afterwards, and no new temporary file is made (the process is
+ * ending). In a child process, since the cleanup is for good; its checks
+ * are its exit code (the step that failed). */
+static int cleanup_child(void)
+{
+    char p1[128], p2[128], p3[128], done[128];
+    in_dir(p1, sizeof p1, "one.csv");
+    in_dir(p2, sizeof p2, "two.csv");
+    in_dir(p3, sizeof p3, "three.csv");
+    in_dir(done, sizeof done, "done.csv");
+    cb_file a, b, c, d;
+    cb_error err;
+    if (cb_file_open(&d, done, &err) != CB_OK || fputs("complete\n", d.f) < 0 ||
+        cb_file_commit(&d, &err) != CB_OK)
+        return 1;
+    if (cb_file_open(&a, p1, &err) != CB_OK || cb_file_open(&b, p2, &err) != CB_OK)
+        return 2;
+    fputs("half", a.f);
+    fflush(a.f);
+    if (count(dir, ".partial-") != 2)
+        return 3;
+    cb_output_cleanup();
+    if (count(dir, ".partial-") != 0 || count(dir, NULL) != 1) /* done.csv stays */
+        return 4;
+    cb_file_abort(&a);
+    cb_file_abort(&b);
+    if (count(dir, NULL) != 1)
+        return 5;
+    if (cb_file_open(&c, p3, &err) != CB_ERR_FILE || !strstr(err.message, "ending"))
+        return 6;
+    if (count(dir, NULL) != 1)
+        return 7;
+    return 0;
+}
+
 static void test_cleanup_removes_open_temporaries(void **state)
 {
     (void)state;
-    char p1[128], p2[128], done[128];
-    in_dir(p1, sizeof p1, "one.csv");
-    in_dir(p2, sizeof p2, "two.csv");
-    in_dir(done, sizeof done, "done.csv");
-    write_file(done, "complete\n");
-    cb_file a, b;
-    cb_error err;
-    assert_int_equal(cb_file_open(&a, p1, &err), CB_OK);
-    assert_int_equal(cb_file_open(&b, p2, &err), CB_OK);
-    fputs("half", a.f);
-    fflush(a.f);
-    assert_int_equal(count(dir, ".partial-"), 2);
-    cb_output_cleanup();
-    assert_int_equal(count(dir, ".partial-"), 0);
-    assert_int_equal(count(dir, NULL), 1); /* done.csv stays */
-    cb_file_abort(&a);
-    cb_file_abort(&b);
-    assert_int_equal(count(dir, NULL), 1);
+    const pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0)
+        _exit(cleanup_child());
+    int status;
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    assert_true(WIFEXITED(status));
+    if (WEXITSTATUS(status) != 0)
+        fail_msg("cleanup child failed at step %d", WEXITSTATUS(status));
+}
+
+/* A signal handled in another thread (an OpenMP worker, or where valgrind
+ * delivers it) while a writer thread keeps making temporary files: every
+ * file made before the cleanup is removed by it, and none is made after
+ * (the writer's next cb_file_open fails), so nothing is left however the
+ * two interleave. The writer opens files and keeps them open, as a run
+ * interrupted mid-write does; 20 rounds, each in a child process, with
+ * the cleanup at a different moment of the writer's loop. */
+typedef struct writer_arg {
+    int made, refused;
+} writer_arg;
+
+static void *writer(void *p)
+{
+    writer_arg *w = p;
+    static cb_file f[400];
+    for (int i = 0; i < 400; i++) {
+        char path[128], name[32];
+        snprintf(name, sizeof name, "w%d.csv", i);
+        in_dir(path, sizeof path, name);
+        cb_error err;
+        if (cb_file_open(&f[i], path, &err) != CB_OK) {
+            w->refused = 1;
+            break;
+        }
+        w->made++;
+    }
+    return NULL;
+}
+
+static void test_cleanup_from_another_thread(void **state)
+{
+    (void)state;
+    for (int round = 0; round < 20; round++) {
+        const pid_t pid = fork();
+        assert_true(pid >= 0);
+        if (pid == 0) {
+            writer_arg w = {0, 0};
+            pthread_t t;
+            if (pthread_create(&t, NULL, writer, &w) != 0)
+                _exit(2);
+            nanosleep(&(struct timespec){0, 20000L * round}, NULL);
+            cb_output_cleanup();
+            pthread_join(t, NULL);
+            _exit(count(dir, ".partial-") == 0 ? 0 : 1);
+        }
+        int status;
+        assert_int_equal(waitpid(pid, &status, 0), pid);
+        assert_true(WIFEXITED(status));
+        if (WEXITSTATUS(status) != 0)
+            fail_msg("round %d: %d temporary files left (%s)", round, count(dir, ".partial-"),
+                     WEXITSTATUS(status) == 1 ? "made after or missed by the cleanup" : "no thread");
+        char cmd[128];
+        snprintf(cmd, sizeof cmd, "rm -f '%s'/*", dir);
+        assert_int_equal(system(cmd), 0);
+    }
 }
 
 /* In a child process: try to lock d, write the message to fd, exit 0 when
@@ -446,6 +529,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_permissions_kept, setup, teardown),
         cmocka_unit_test_setup_teardown(test_two_writers_never_mix, setup, teardown),
         cmocka_unit_test_setup_teardown(test_cleanup_removes_open_temporaries, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_cleanup_from_another_thread, setup, teardown),
         cmocka_unit_test_setup_teardown(test_directory_lock, setup, teardown),
         cmocka_unit_test_setup_teardown(test_lock_on_a_file, setup, teardown),
         cmocka_unit_test_setup_teardown(test_pictures_complete_or_absent, setup, teardown),

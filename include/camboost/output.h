@@ -124,7 +124,11 @@ cb_status cb_mkdir(const char *dir, cb_error *err);
  * between open and commit/abort, pictures being rendered) and stop a
  * running gnuplot child; remove the lock files of the output directories
  * this process holds. Async-signal-safe: meant for a SIGINT/SIGTERM handler
- * that then re-raises the signal. The cb_file objects are left unusable. */
+ * that then re-raises the signal, from any thread: it waits for a thread
+ * that is making a temporary file to register it, and from then on no new
+ * one is made (cb_file_open fails "the process is ending"; no renderer
+ * starts), so nothing made after it survives the process. The cb_file
+ * objects are left unusable. */
 void cb_output_cleanup(void);
 
 /* ---- output directory locks ------------------------------------------------
