@@ -126,7 +126,9 @@ const char *cb_point_warning_name(int i);
 
 typedef struct cb_point {
     cb_point_status status;
-    char reason[200];          /* why, for not_converged/inoperable/cavitating */
+    char reason[200];          /* why, for not_converged/inoperable/cavitating
+                                  /counterproductive; and, at any solved status
+                                  of an inverse form, the other solutions */
     int reverse;
     double p1, p2, p3;         /* Pa gauge */
     double temp;               /* K, the oil temperature of the conditions */
