@@ -361,7 +361,9 @@ static double min_p3_refined(const cb_model *m, const cb_conditions *c, const po
 static int other_solutions(const cb_model *m, const cb_conditions *c, const point_search *s,
                            double x, char *buf, size_t n)
 {
-    if (c->form == CB_FORM_P1_Q1)
+    /* lossless, the torque is linear in the unknown pressure (the ideal
+     * transformer law): one root */
+    if (c->form == CB_FORM_P1_Q1 || c->losses == 0)
         return 0;
     point_eval e2;
     point_eval_init(&e2, m, c);

@@ -140,19 +140,19 @@ point_root_result point_find_root(point_root *r, double x_min, double x_max,
  * monotonic (friction that grows faster with pressure than the drive: p2
  * rises with p1, peaks and falls), a known delivered pressure is reached at
  * two or more feed pressures, and the root found depends on the first
- * guess. The scan evaluates g on a grid over the search range: steps of a
- * quarter of the ideal rise up to 8 rises (where working points lie, and
- * where two roots are closest), then steps growing by 1.25 to x_max: 32 +
- * ~20 passes. A sign change between two grid points where the block turns
+ * guess. The scan evaluates g on a grid over the search range: steps of
+ * half the ideal rise up to 8 rises (where working points lie, and where
+ * two roots are closest), then steps growing by 1.5 to x_max: 16 + ~6
+ * passes (a solve takes 3-5). A sign change between two grid points where the block turns
  * is a root (a change across a point where the feed cannot turn the block
  * is the stall boundary, not a balance); each is refined by Illinois steps
  * to a thousandth of its cell. Two roots closer than the grid step can be
  * missed: the scan proves non-monotonic where it reports it, not monotonic
  * where it does not. */
 
-#define CB_SCAN_FINE_STEP 0.25   /* grid step up to CB_SCAN_FINE_SPANS, in ideal rises */
+#define CB_SCAN_FINE_STEP 0.5    /* grid step up to CB_SCAN_FINE_SPANS, in ideal rises */
 #define CB_SCAN_FINE_SPANS 8.0
-#define CB_SCAN_GROWTH 1.25      /* beyond: each step this much longer */
+#define CB_SCAN_GROWTH 1.5       /* beyond: each step this much longer */
 #define CB_SCAN_REFINE 12        /* Illinois steps per root found */
 
 static int scan_eval(point_eval *e, double orient, double x, double *g)
