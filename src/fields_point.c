@@ -126,6 +126,14 @@ static const cb_field point_fields[] = {
     TEMP(t_oil, "t_oil_c", "mean oil temperature, (inlet + flow-weighted outlet) / 2; with --thermal the oil properties are taken at it"),
     CB_F_REAL(cb_point, heat_ambient, "heat_ambient_w", "W", 1.0, "%.3f", SOLVED,
               "heat from the housing to the ambient (0: adiabatic, thermal.heat_transfer_w_per_k = 0)"),
+    {.name = "warnings", .unit = "", .type = CB_FIELD_TEXT, .offset = offsetof(cb_point, warning_names),
+     .flags = CB_FIELD_NO_CSV,
+     .description = "where the point leaves the fitted ranges (pressure, speed, roller_bushing_load, "
+                    "roller_bushing_sommerfeld, piston_bore_load, piston_bore_sommerfeld, "
+                    "multiple_solutions), comma-separated; empty: none (docs/model.md §9.9)"},
+    {.name = "warning_text", .unit = "", .type = CB_FIELD_TEXT, .offset = offsetof(cb_point, warning_text),
+     .flags = CB_FIELD_NO_CSV | CB_FIELD_OMIT_EMPTY,
+     .description = "each warning with its value and bound, \"; \"-separated"},
 };
 
 const cb_field_table cb_point_fields = {

@@ -17,7 +17,9 @@
  * the contact's Sommerfeld number and load, scaled, capped at CB_COF_MAX. */
 static double cof_eval(void *ctx, double speed, double load)
 {
-    const point_friction *f = ctx;
+    point_friction *f = ctx;
+    /* what the pass asks of the curves, for the fit-range warnings (point_warn.c) */
+    point_friction_track(f, cb_friction_sommerfeld(f->mu, speed, load), load);
     /* = cb_friction_family_eval(family, cb_friction_sommerfeld(mu, speed,
      * load), load), prepared (friction_impl.h) */
     const double cof = f->scale * friction_prep_eval(f->prep, f->family, f->mu, speed, load);
@@ -44,8 +46,10 @@ void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c)
     e->nu_factor = cb_leak_ring(1.0, 1.0, e->nu, m->d.leak_exponent);
     e->p_cav = cb_fluid_cavitation_pressure(&m->fluid);
     if (e->losses & CB_LOSS_FRICTION) {
-        e->frb = (point_friction){&m->rb, e->mu, m->d.rb_scale, &m->rb_prep};
-        e->fpb = (point_friction){&m->pb, e->mu, m->d.pb_scale, &m->pb_prep};
+        e->frb = (point_friction){.family = &m->rb, .mu = e->mu, .scale = m->d.rb_scale,
+                                  .prep = &m->rb_prep, .p_work = point_friction_work_load(&m->rb)};
+        e->fpb = (point_friction){.family = &m->pb, .mu = e->mu, .scale = m->d.pb_scale,
+                                  .prep = &m->pb_prep, .p_work = point_friction_work_load(&m->pb)};
         e->fr = (cb_piston_friction){cof_eval, cof_eval, &e->frb, &e->fpb, 1};
         e->fp = (cb_piston_friction_prep){&m->rb_prep, &m->pb_prep, &m->rb, &m->pb,
                                           e->mu, m->d.rb_scale, m->d.pb_scale, CB_COF_MAX};
@@ -135,6 +139,10 @@ static int sweep(point_eval *e)
     double torque = 0.0, rb = 0.0, pb = 0.0, fr_sum = 0.0;
     double throttle[4] = {0};
     e->min_fill = INFINITY;
+    for (int k = 0; k < 4; k++)
+        e->min_fill_port[k] = INFINITY;
+    point_friction_track_reset(&e->frb);
+    point_friction_track_reset(&e->fpb);
     e->max_drop3 = 0.0;
     e->liftoff = 0;
     e->locked = 0;
@@ -157,6 +165,7 @@ static int sweep(point_eval *e)
                 throttle[port] += dp * q;
                 if (q > 0.0) {
                     e->min_fill = fmin(e->min_fill, pch[c]);
+                    e->min_fill_port[port] = fmin(e->min_fill_port[port], pch[c]);
                     if (port == 3)
                         e->max_drop3 = fmax(e->max_drop3, dp);
                 }
@@ -186,6 +195,16 @@ static int sweep(point_eval *e)
                              i + 1, k * t->dpsi * 180.0 / M_PI, pch[0] / CB_BAR, pch[1] / CB_BAR);
                     return 0;
                 }
+            }
+            if (friction) {
+                /* what the balance asked of the curves, for the fit-range
+                 * warnings (point_warn.c): the converged loads and speeds */
+                point_friction_track(&e->frb, cb_friction_sommerfeld(e->mu, f.speed_rb_ms, f.pstar_rb_pa),
+                                     f.pstar_rb_pa);
+                point_friction_track(&e->fpb, cb_friction_sommerfeld(e->mu, f.speed_pb_ms, f.pstar_pbh_pa),
+                                     f.pstar_pbh_pa);
+                point_friction_track(&e->fpb, cb_friction_sommerfeld(e->mu, f.speed_pb_ms, f.pstar_pbf_pa),
+                                     f.pstar_pbf_pa);
             }
             torque += f.torque_nm;
             rb += f.power_rb_w;

@@ -164,6 +164,9 @@ typedef struct point_friction {
     const cb_friction_family *family;
     double mu, scale;
     const friction_prep *prep; /* the family prepared (model_impl.h) */
+    /* what the last pass asked of the curves (src/point_warn.c): the
+     * largest p*, and the largest S at a working load (p* >= p_work) */
+    double p_work, p_max, s_max;
 } point_friction;
 
 /* Everything one pass at a trial state needs and produces. Built by
@@ -195,6 +198,7 @@ typedef struct point_eval {
     double torque, throttle[4], fric_rb, fric_pb;
     double bearing_moment, fr_mean, fa;
     double min_fill, max_drop3;
+    double min_fill_port[4]; /* [1..3] lowest filling-chamber pressure per port */
     int liftoff, locked, locked_step;
     char why[160];
     double *q_in[4];     /* optional per-step port flows (lobe period) */
@@ -229,6 +233,29 @@ typedef struct point_residual_flags {
  * meaningless. The pass leaves its state in e (and in e->rec, e->q_in). */
 double point_residual(point_eval *e, double x, point_residual_flags *o);
 
+/* ---- warnings (src/point_warn.c) ------------------------------------------ */
+
+/* The load above which a contact counts as working for the S range: the
+ * family's lowest load node, or CB_WARN_P_WORK_PA for a one-curve family. */
+double point_friction_work_load(const cb_friction_family *f);
+
+/* Reset the pass's record of what it asked of the curves. */
+void point_friction_track_reset(point_friction *f);
+
+/* Record one coefficient asked of f at p* `load` and Sommerfeld number s. */
+static inline void point_friction_track(point_friction *f, double s, double load)
+{
+    if (load > f->p_max)
+        f->p_max = load;
+    if (load >= f->p_work && s > f->s_max)
+        f->s_max = s;
+}
+
+/* Fill p->warnings, warning_count, warning_names and warning_text from the
+ * solved state e (the accepted iterate) and p's outputs; `extra` adds bits
+ * found by the caller (CB_WARN_MULTIPLE_SOLUTIONS) with their clause. */
+void point_warnings(const point_eval *e, cb_point *p, unsigned extra, const char *extra_text);
+
 /* ---- the root search -------------------------------------------------------- */
 
 typedef enum point_root_result {
@@ -255,6 +282,14 @@ typedef struct point_root {
  * lossless slope dg/dx for the second point. */
 point_root_result point_find_root(point_root *r, double x_min, double x_max,
                                   double x0, double slope);
+
+/* Scan g (orient as in point_root) over [x_min, x_max] for roots other than
+ * `root` (the one the search returned): grid steps scaled by `span` (the
+ * ideal rise), each sign change refined. Returns how many were found and
+ * puts up to max_others of them, rising, in others. Overwrites e's state:
+ * give it an eval of its own (point_eval_init, no arrays). */
+int point_root_scan(point_eval *e, double orient, double x_min, double x_max, double span,
+                    double root, double *others, int max_others);
 
 /* ---- the angle-resolved record -------------------------------------------- */
 

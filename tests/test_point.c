@@ -35,7 +35,9 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "camboost/units.h"
 #include "camboost/camboost.h"
@@ -881,6 +883,46 @@ static void test_ratio_below_one_is_counterproductive(void **state)
     assert_true(first_ok_ratio - last_cp_ratio < 0.05); /* crossing within a 1-bar step */
 }
 
+/* A displacement ratio D_M/D_P = A_a/A_f below 1 (foot 20 mm in a 24.6 mm
+ * head: r = 0.513) cannot boost: the lossless law p2 - p3 = r (p1 - p3)
+ * lowers the pressure, and eq. 14 (which counts the P3 feed as free) would
+ * report an efficiency above 1. Used as a booster it is refused before any
+ * solve, naming the key, its value and the largest foot diameter that gives
+ * r >= 1 (d_head / sqrt 2); turned the other way (a reducer: P2 feeds, P1
+ * delivers) the same machine raises the pressure, p1 > p2, and is solved. */
+static void test_displacement_ratio_below_one_is_refused_as_a_booster(void **state)
+{
+    (void)state;
+    cb_design d;
+    cb_design_reference(&d);
+    d.foot_diameter = 20.0 * CB_MM;
+    cb_error err = {0};
+    cb_model *m = NULL;
+    assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+    const double r = area_ratio(&d);
+    assert_true(r < 1.0);
+    const cb_conditions c = booster(200, 20, 20);
+    cb_point p;
+    assert_int_equal(cb_point_solve(m, &c, &p, NULL, &err), CB_ERR_GEOMETRY);
+    assert_contains(err.message, "D_M/D_P");
+    assert_string_equal(err.param, "piston.foot_diameter_mm");
+    assert_true(err.has_value && err.has_range);
+    assert_rel(err.value, 20.0, 1e-12);
+    assert_rel(err.max, d.head_diameter / CB_MM / sqrt(2.0), 1e-12);
+    /* the bound is the right one: at the largest foot diameter r = 1 */
+    cb_design edge = d;
+    edge.foot_diameter = err.max * CB_MM;
+    assert_rel(area_ratio(&edge), 1.0, 1e-12);
+    /* the same machine as a reducer boosts from P2 to P1 */
+    const cb_conditions rc = reducer(100, 20, 20);
+    const cb_point q = solve_with(m, &rc, NULL);
+    if (q.status == CB_POINT_OK || q.status == CB_POINT_COUNTERPRODUCTIVE)
+        assert_true(q.p1 > q.p2);
+    else
+        fail_msg("reducer with r = %g: status %s (%s)", r, cb_point_status_name(q.status), q.reason);
+    cb_model_free(m);
+}
+
 /* With p3 = 0 at 60 L/min (1700 rpm) the drop into the filling chambers
  * takes them below the cavitation pressure (vapour pressure 0.2 bar abs =
  * -0.81 bar gauge): cavitating, min_chamber_pressure reported at p_cav (the
@@ -905,6 +947,252 @@ static void test_low_p3_cavitates_and_min_p3_is_the_threshold(void **state)
     assert_status(&a, CB_POINT_OK);
     assert_true(a.min_chamber_pressure >= p_cav);
     assert_status(&b, CB_POINT_CAVITATING);
+}
+
+/* The two numbers of a cavitation reason, "would need A bar" and "... B
+ * bar" (the cavitation pressure), and the advised p3 after `advice` (or
+ * NAN): parsed from the text, since the text is what the user acts on. */
+static void parse_cavitation(const char *reason, double *need, double *cav, const char *advice,
+                             double *p3)
+{
+    const char *a = strstr(reason, "would need ");
+    if (!a || sscanf(a, "would need %lf bar", need) != 1)
+        fail_msg("no \"would need A bar\" in \"%s\"", reason);
+    const char *b = strstr(a, "cavitation");
+    b = b ? strpbrk(b, "-0123456789") : NULL;
+    if (!b || sscanf(b, "%lf", cav) != 1)
+        fail_msg("no cavitation pressure in \"%s\"", reason);
+    *p3 = NAN;
+    const char *c = advice ? strstr(reason, advice) : NULL;
+    if (c && sscanf(c + strlen(advice), "%lf", p3) != 1)
+        fail_msg("no p3 after \"%s\" in \"%s\"", advice, reason);
+}
+
+/* A cavitation advice never contradicts itself. Chambers filling from P3
+ * (p3 = 0, 60 L/min) sit at p3 minus their drop: the reason advises a p3
+ * above the given one, and at the advised p3 (as printed) the point no
+ * longer cavitates; the chamber's need is printed below the cavitation
+ * pressure, with as many digits as it takes to tell them apart (0.001 bar
+ * below the threshold, where two decimals would print the same -0.81). A
+ * chamber filling from P1 through a 1 mm P1 channel sits at p1 minus the
+ * P1 drop: raising p3 does not help (20 -> 60 bar, still cavitating), so
+ * the reason advises no p3 and says what does help, less flow (8 L/min
+ * no longer cavitates). */
+static void test_cavitation_advice_is_true(void **state)
+{
+    (void)state;
+    double need, cav, p3;
+    const cb_conditions c0 = booster(200, 60, 0);
+    const cb_point p = solve(&c0);
+    assert_status(&p, CB_POINT_CAVITATING);
+    parse_cavitation(p.reason, &need, &cav, "raise p3 to at least ", &p3);
+    assert_true(need < cav);
+    assert_true(p3 > c0.p3 / CB_BAR);
+    const cb_conditions c1 = booster(200, 60, p3);
+    const cb_point q = solve(&c1);
+    if (q.status == CB_POINT_CAVITATING)
+        fail_msg("at the advised p3 = %g bar the point still cavitates: %s", p3, q.reason);
+    /* just below the threshold: the need and the cavitation pressure differ as printed */
+    const cb_conditions c2 = booster(200, 60, p.min_p3 / CB_BAR - 0.001);
+    const cb_point r = solve(&c2);
+    assert_status(&r, CB_POINT_CAVITATING);
+    parse_cavitation(r.reason, &need, &cav, "raise p3 to at least ", &p3);
+    if (!(need < cav))
+        fail_msg("\"%s\" does not read as below", r.reason);
+    assert_true(p3 > c2.p3 / CB_BAR);
+
+    cb_design d = ref_design;
+    d.port[0].channel_diameter = 1.0 * CB_MM;
+    cb_model *m = NULL;
+    cb_error err = {0};
+    assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+    const double p3s[2] = {20.0, 60.0};
+    for (int i = 0; i < 2; i++) {
+        const cb_conditions c = booster(200, 20, p3s[i]);
+        const cb_point s = solve_with(m, &c, NULL);
+        assert_status(&s, CB_POINT_CAVITATING);
+        assert_contains(s.reason, "filling from P1");
+        assert_contains(s.reason, "p3 does not");
+        if (strstr(s.reason, "raise p3"))
+            fail_msg("p3 %g bar: \"%s\" advises raising p3", p3s[i], s.reason);
+        parse_cavitation(s.reason, &need, &cav, NULL, &p3);
+        assert_true(need < cav);
+    }
+    const cb_conditions less = booster(200, 8, 20);
+    const cb_point t = solve_with(m, &less, NULL);
+    if (t.status == CB_POINT_CAVITATING)
+        fail_msg("less flow should help: %s", t.reason);
+    cb_model_free(m);
+}
+
+/* The number after `key` in a warning clause (the value), and the one
+ * after "above " that follows it (the bound). */
+static void parse_clause(const char *text, const char *key, double *value, double *bound)
+{
+    const char *a = strstr(text, key);
+    if (!a || sscanf(a + strlen(key), "%lf", value) != 1)
+        fail_msg("no \"%s<number>\" in \"%s\"", key, text);
+    const char *b = strstr(a, "above ");
+    b = b ? strpbrk(b, "0123456789") : NULL;
+    if (!b || sscanf(b, "%lf", bound) != 1)
+        fail_msg("no bound after \"%s\" in \"%s\"", key, text);
+}
+
+/* A piston/bore friction file with one curve up to S = s_top (m). */
+static void write_pb_file(const char *path, double s_top)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "p_star_mpa,s,cof\n1,1e-13,0.12\n1,1e-12,0.10\n1,%g,0.06\n", s_top);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* Points outside the ranges the sub-models were fitted or checked for keep
+ * their status and carry warnings, each clause with a value on the far
+ * side of its bound (as printed):
+ *  - the reference point (200 bar, 20 L/min) and the 80 L/min corner at
+ *    200 bar: none;
+ *  - p1 2000 bar: p2 above the lossless machine's highest port pressure at
+ *    twice the rated 200 bar (20 + r (400 - 20) = 1260 bar), and the
+ *    roller/bushing load beyond the 60 MPa top node of its family: still
+ *    a solved status, two warnings, names in bit order;
+ *  - 100 L/min at 300 bar: the block speed above 4 x the rated 20 L/min's
+ *    ideal speed (4 x 572.7 rpm, from D_M of cb_design_summarize);
+ *  - a piston/bore curve whose data end at S = 1e-10 m (the piston's
+ *    working S reaches ~1e-8 m at 20 L/min): its S warning; the same curve
+ *    extended to 1e-3 m: none;
+ *  - an inoperable point (50 bar, 80 L/min): none (nothing was solved). */
+static void test_warnings_mark_points_outside_the_fitted_ranges(void **state)
+{
+    (void)state;
+    double v, b;
+    const cb_conditions c_ref = booster(200, 20, 20), c_corner = booster(200, 80, 20);
+    const cb_point ref = solve(&c_ref), corner = solve(&c_corner);
+    assert_int_equal(ref.warnings, 0);
+    assert_int_equal(ref.warning_count, 0);
+    assert_string_equal(ref.warning_names, "");
+    assert_string_equal(ref.warning_text, "");
+    assert_int_equal(corner.warnings, 0);
+
+    const cb_conditions c_hi = booster(2000, 20, 20);
+    const cb_point hi = solve(&c_hi);
+    assert_true(hi.status == CB_POINT_OK || hi.status == CB_POINT_COUNTERPRODUCTIVE ||
+                hi.status == CB_POINT_CAVITATING);
+    assert_int_equal(hi.warnings, CB_WARN_PRESSURE | CB_WARN_RB_LOAD);
+    assert_int_equal(hi.warning_count, 2);
+    assert_string_equal(hi.warning_names, "pressure,roller_bushing_load");
+    parse_clause(hi.warning_text, "p2 ", &v, &b);
+    const double r = area_ratio(&ref_design), pr = 2.0 * ref_design.rated_pressure / CB_BAR;
+    assert_rel(b, 20.0 + r * (pr - 20.0), 1e-3);
+    assert_rel(v, hi.p2 / CB_BAR, 1e-3);
+    assert_true(v > b);
+    parse_clause(hi.warning_text, "p* up to ", &v, &b);
+    assert_true(v > b && b == 60.0);
+
+    cb_design_summary sum;
+    cb_error err = {0};
+    assert_int_equal(cb_design_summarize(&ref_design, 1.0 * CB_DEG, &sum, &err), CB_OK);
+    const double n_max = 4.0 * ref_design.rated_flow / sum.motor_displacement * 60.0; /* rpm */
+    const cb_conditions c_fast = booster(300, 100, 20);
+    const cb_point fast = solve(&c_fast);
+    assert_true(fast.speed_rpm > n_max);
+    assert_true(fast.warnings & CB_WARN_SPEED);
+    parse_clause(fast.warning_text, "block speed ", &v, &b);
+    assert_rel(b, n_max, 1e-3);
+    assert_true(v > b);
+
+    char path[] = "/tmp/cb_test_point_pb_XXXXXX";
+    const int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    const double tops[2] = {1e-10, 1e-3};
+    for (int i = 0; i < 2; i++) {
+        write_pb_file(path, tops[i]);
+        cb_design d = ref_design;
+        assert_int_equal(cb_design_set_text(&d, "friction.piston_bore_file", path, &err), CB_OK);
+        cb_model *m = NULL;
+        if (cb_model_create(&d, 1.0 * CB_DEG, &m, &err) != CB_OK)
+            fail_msg("model with %s: %s", path, err.message);
+        const cb_point q = solve_with(m, &c_ref, NULL);
+        if (i == 0) {
+            if (!(q.warnings & CB_WARN_PB_SOMMERFELD))
+                fail_msg("S beyond 1e-10 m not warned: \"%s\"", q.warning_text);
+            parse_clause(q.warning_text, "S up to ", &v, &b);
+            assert_true(v > b);
+            assert_rel(b, 1e-10, 1e-6);
+        } else {
+            assert_int_equal(q.warnings & CB_WARN_PB_SOMMERFELD, 0);
+        }
+        cb_model_free(m);
+    }
+    remove(path);
+
+    const cb_conditions c_dead = booster(50, 80, 20);
+    const cb_point dead = solve(&c_dead);
+    assert_status(&dead, CB_POINT_INOPERABLE);
+    assert_int_equal(dead.warnings, 0);
+    assert_string_equal(dead.warning_names, "");
+    for (int i = 0; i < CB_WARN_COUNT; i++)
+        assert_non_null(cb_point_warning_name(i));
+    assert_null(cb_point_warning_name(CB_WARN_COUNT));
+}
+
+/* Where the forward relation is not monotonic, an inverse form says so and
+ * which solution it returned. Constructed case: both friction curves x 6
+ * (friction that outgrows the drive): at Q1 = 20 L/min the forward p2(p1)
+ * rises to ~254 bar near p1 = 500 bar and falls beyond (p2 220 bar at
+ * 700 bar), so p2 = 200 bar is delivered at two feed pressures. The
+ * bench form (Q1, p2 known) returns one, names the others, and each named
+ * one is a solution: the forward point at that p1 gives p2 = 200 bar
+ * (0.1 bar: the root is refined to ~1e-3 of its scan cell, ~15 bar).
+ * The reference design at the same form is monotonic: no such note. */
+static void test_inverse_forms_report_several_solutions(void **state)
+{
+    (void)state;
+    cb_design d = ref_design;
+    d.rb_scale = 6.0;
+    d.pb_scale = 6.0;
+    cb_model *m = NULL;
+    cb_error err = {0};
+    assert_int_equal(cb_model_create(&d, 1.0 * CB_DEG, &m, &err), CB_OK);
+    cb_conditions c;
+    cb_conditions_default(&c);
+    c.form = CB_FORM_Q1_P2;
+    c.q1 = 20.0 * CB_LPM;
+    c.p2 = 200.0 * CB_BAR;
+    const cb_point p = solve_with(m, &c, NULL);
+    assert_true(p.status == CB_POINT_OK || p.status == CB_POINT_COUNTERPRODUCTIVE);
+    if (!(p.warnings & CB_WARN_MULTIPLE_SOLUTIONS))
+        fail_msg("no multiple-solutions warning: p1 %g bar, \"%s\"", p.p1 / CB_BAR, p.reason);
+    assert_contains(p.reason, "not monotonic");
+    assert_contains(p.warning_text, "not monotonic");
+    int k = 0;
+    double returned = 0.0, other = 0.0;
+    const char *t = strstr(p.reason, "not monotonic: ");
+    assert_non_null(t);
+    assert_int_equal(sscanf(t, "not monotonic: %d values of p1 balance the torque here; p1 = %lf", &k, &returned), 2);
+    assert_int_equal(k, 2);
+    assert_rel(returned, p.p1 / CB_BAR, 1e-4);
+    const char *o = strstr(t, " near ");
+    assert_non_null(o);
+    assert_int_equal(sscanf(o, " near %lf", &other), 1);
+    assert_true(fabs(other - returned) > 50.0);
+    /* which one: the text says lowest or highest, and it is */
+    assert_contains(p.reason, other > returned ? "is the lowest" : "is the highest");
+    const double p1s[2] = {returned, other};
+    for (int i = 0; i < 2; i++) {
+        const cb_conditions f = booster(p1s[i], 20, 20);
+        const cb_point q = solve_with(m, &f, NULL);
+        if (!(fabs(q.p2 / CB_BAR - 200.0) < 0.1))
+            fail_msg("p1 %g bar named as a solution gives p2 %g bar, not 200", p1s[i], q.p2 / CB_BAR);
+    }
+    cb_model_free(m);
+    /* monotonic: the reference at 20 L/min, 450 bar delivered */
+    c.p2 = 450.0 * CB_BAR;
+    const cb_point r = solve(&c);
+    assert_status(&r, CB_POINT_OK);
+    assert_int_equal(r.warnings & CB_WARN_MULTIPLE_SOLUTIONS, 0);
+    assert_null(strstr(r.reason, "monotonic"));
 }
 
 /* The paper's test point (§4: 200 bar, 20 L/min, p3 20 bar, 50 degC) is a
@@ -1633,7 +1921,11 @@ int main(void)
         cmocka_unit_test(test_feed_flow_continuity_sets_the_speed),
         cmocka_unit_test(test_high_flow_low_pressure_is_inoperable),
         cmocka_unit_test(test_ratio_below_one_is_counterproductive),
+        cmocka_unit_test(test_displacement_ratio_below_one_is_refused_as_a_booster),
         cmocka_unit_test(test_low_p3_cavitates_and_min_p3_is_the_threshold),
+        cmocka_unit_test(test_cavitation_advice_is_true),
+        cmocka_unit_test(test_warnings_mark_points_outside_the_fitted_ranges),
+        cmocka_unit_test(test_inverse_forms_report_several_solutions),
         cmocka_unit_test(test_reference_point_magnitudes),
         cmocka_unit_test(test_compressibility_flow_is_eq13_at_the_switch_volumes),
         cmocka_unit_test(test_inverse_forms_reproduce_the_forward_solution),
