@@ -1,6 +1,7 @@
 /* camboost: sweeps (camboost/sweep.h): the sweep file, the designs of
  * experiments, the run over OpenMP threads and the resume journal. The MPI
  * distribution is in sweep_mpi.c, the files in sweep_write.c. */
+#include "camboost/study.h"
 #include "camboost/sweep.h"
 
 #include <errno.h>
@@ -726,13 +727,21 @@ done:
 
 long cb_sweep_best(const cb_sweep_result *r)
 {
+    /* a design that boosts at every duty point beats one that does not:
+     * eq. 14 is high for a machine that hardly raises the pressure, and a
+     * counter-productive one lowers it */
     long best = -1;
+    int best_boosts = 0;
     double eta = -1.0;
     for (size_t i = 0; r && r->evals && i < r->n; i++) {
         const cb_evaluation *e = cb_sweep_evaluation(r, i);
-        if (e->status == CB_EVAL_OK && e->efficiency > eta) {
+        if (e->status != CB_EVAL_OK)
+            continue;
+        const int boosts = e->count[CB_REGION_VALID] == e->points;
+        if (boosts > best_boosts || (boosts == best_boosts && e->efficiency > eta)) {
             eta = e->efficiency;
             best = (long)i;
+            best_boosts = boosts;
         }
     }
     return best;

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "camboost/hdf5.h"
 #include "camboost/output.h"
 #include "camboost/sweep.h"
 #include "fields_impl.h"
@@ -339,6 +340,47 @@ static cb_status plot_effects(const cb_sweep_result *r, const char *dir, cb_writ
     return st;
 }
 
+/* ---- sweep.h5 ------------------------------------------------------------------------------ */
+
+/* sweep.h5: the rows of sweep.csv as the group /sweep (one record per
+ * design, the evaluation as the sub-group /sweep/evaluation), the main
+ * effects and sensitivity indices as /effects and /sensitivity. */
+static cb_status write_hdf5(const cb_sweep_result *r, const effects *x, const char *dir,
+                            cb_write_report *rep, cb_error *err)
+{
+    row_table *rt = malloc(sizeof *rt);
+    if (!rt)
+        return cb_error_set(err, CB_ERR_NOMEM, "sweep: out of memory");
+    row_table_build(rt, r, 1);
+    unsigned char *rec = calloc(r->n ? r->n : 1, rt->size);
+    char path[CB_PATH_MAX + 64];
+    cb_hdf5 *h = NULL;
+    cb_status st = rec ? cb_path_join(path, sizeof path, dir, "sweep.h5", err)
+                       : cb_error_set(err, CB_ERR_NOMEM, "sweep: out of memory");
+    if (st == CB_OK)
+        st = cb_hdf5_create(path, &h, err);
+    if (st == CB_OK) {
+        for (size_t i = 0; i < r->n; i++)
+            row_fill(rt, r, i, rec + i * rt->size);
+        st = cb_hdf5_write_table(h, "sweep", &rt->t, rec, r->n, NULL, 0, err);
+        if (st == CB_OK)
+            st = cb_hdf5_write_table(h, "effects", &cb_sweep_effect_fields, x->e, x->ne, NULL, 0,
+                                     err);
+        if (st == CB_OK)
+            st = cb_hdf5_write_table(h, "sensitivity", &cb_sweep_sensitivity_fields, x->s, x->ns,
+                                     NULL, 0, err);
+        if (st == CB_OK)
+            st = cb_hdf5_commit(h, err);
+        else
+            cb_hdf5_abort(h);
+        if (st == CB_OK)
+            cb_write_report_add(rep, "sweep.h5");
+    }
+    free(rec);
+    free(rt);
+    return st;
+}
+
 /* ---- the files -------------------------------------------------------------------------- */
 
 cb_status cb_sweep_write(const cb_sweep_result *r, const char *dir,
@@ -355,6 +397,9 @@ cb_status cb_sweep_write(const cb_sweep_result *r, const char *dir,
         cb_write_options_default(&defaults);
         options = &defaults;
     }
+    if (options->hdf5 && !cb_hdf5_available())
+        return cb_error_set_param(err, CB_ERR_INPUT, "write.hdf5",
+                                  "sweep.h5: this camboost was built without HDF5 (libhdf5-dev)");
     cb_status st = cb_mkdir(dir, err);
     if (st == CB_OK)
         st = write_rows(r, dir, rep, err);
@@ -364,6 +409,8 @@ cb_status cb_sweep_write(const cb_sweep_result *r, const char *dir,
         if (st == CB_OK)
             st = cb_table_file_write(dir, "sensitivity.csv", &cb_sweep_sensitivity_fields, x.s,
                                      x.ns, rep, err);
+        if (st == CB_OK && options->hdf5)
+            st = write_hdf5(r, &x, dir, rep, err);
         effects_free(&x);
     }
     if (st == CB_OK && options->plots)

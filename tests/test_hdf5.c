@@ -29,6 +29,7 @@
 #include "camboost/camboost.h"
 #include "camboost/output.h"
 #include "camboost/study.h"
+#include "camboost/sweep.h"
 #include "camboost/units.h"
 #include "csv.h"
 #include "fields_impl.h"
@@ -580,6 +581,79 @@ static void test_nested_and_errors(void **state)
     assert_false(exists(missing));
 }
 
+/* A sweep written with o.hdf5: /sweep holds one record per design (index,
+ * the varied keys, the evaluation as /sweep/evaluation with its status
+ * enum), equal to the sweep result itself; the effects and sensitivity
+ * tables beside it. Four designs, one infeasible (its efficiency masked). */
+static void test_sweep_groups(void **state)
+{
+    (void)state;
+    static cb_sweep_settings s;
+    cb_sweep_settings_default(&s);
+    s.method = CB_SWEEP_FACTORIAL;
+    s.step = 4.0 * CB_DEG;
+    cb_error err = CB_ERROR_INIT;
+    /* a 10 mm head is below the 15 mm foot: that design is refused */
+    assert_int_equal(cb_param_range_parse("piston.head_diameter_mm", "10,24", &s.range[0], &err),
+                     CB_OK);
+    assert_int_equal(cb_param_range_parse("cam.stroke_mm", "6,9", &s.range[1], &err), CB_OK);
+    s.nkeys = 2;
+    cb_sweep_result r;
+    if (cb_sweep_run(&s, &r, &err) != CB_OK)
+        fail_msg("sweep: %s", err.message);
+    assert_int_equal(r.n, 4);
+    char dir[300];
+    snprintf(dir, sizeof dir, "%s/sweep", tmpdir);
+    cb_write_options o;
+    cb_write_options_default(&o);
+    o.plots = 0;
+    o.hdf5 = 1;
+    if (cb_sweep_write(&r, dir, &o, NULL, &err) != CB_OK)
+        fail_msg("sweep write: %s", err.message);
+    char path[400];
+    snprintf(path, sizeof path, "%s/sweep.h5", dir);
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    assert_true(f >= 0);
+    hid_t g = H5Gopen2(f, "sweep", H5P_DEFAULT), ge = H5Gopen2(f, "sweep/evaluation", H5P_DEFAULT);
+    assert_true(g >= 0 && ge >= 0);
+    size_t n;
+    double *head = read_doubles(g, "piston.head_diameter_mm", &n, NULL, NULL);
+    assert_int_equal(n, 4);
+    double *eta = read_doubles(ge, "efficiency", &n, NULL, NULL);
+    double *valid = read_doubles(ge, "efficiency_valid", &n, NULL, NULL);
+    char names[4][32];
+    int *status = read_status(ge, 4, names);
+    int infeasible = 0;
+    for (size_t i = 0; i < 4; i++) {
+        const cb_evaluation *e = cb_sweep_evaluation(&r, i);
+        assert_true(head[i] == r.values[i * 2]);
+        assert_string_equal(names[i], cb_evaluation_status_name(e->status));
+        if (e->status == CB_EVAL_INFEASIBLE) {
+            infeasible++;
+            assert_true(head[i] == 10.0);
+            assert_true(valid[i] == 0.0 && eta[i] == CB_HDF5_FILL_REAL);
+        } else {
+            assert_true(valid[i] == 1.0);
+            assert_true(fabs(eta[i] - e->efficiency) <= 1e-15);
+            assert_true(eta[i] > 0.3 && eta[i] < 1.0);
+        }
+    }
+    assert_int_equal(infeasible, 2);
+    free(head);
+    free(eta);
+    free(valid);
+    free(status);
+    H5Gclose(ge);
+    H5Gclose(g);
+    hid_t gs = H5Gopen2(f, "sensitivity", H5P_DEFAULT), gf = H5Gopen2(f, "effects", H5P_DEFAULT);
+    assert_true(gs >= 0 && gf >= 0);
+    H5Gclose(gs);
+    H5Gclose(gf);
+    assert_all_finite(f);
+    H5Fclose(f);
+    cb_sweep_free(&r);
+}
+
 int main(void)
 {
     assert_int_equal(cb_hdf5_available(), 1);
@@ -587,6 +661,7 @@ int main(void)
         cmocka_unit_test(test_map_against_csv),
         cmocka_unit_test(test_point_masks),
         cmocka_unit_test(test_nested_and_errors),
+        cmocka_unit_test(test_sweep_groups),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -152,8 +152,9 @@ cb_status cb_sweep_write(const cb_sweep_result *r, const char *dir,
  * indices. */
 cb_status cb_sweep_summary_add(cb_json *j, const cb_sweep_result *r, cb_error *err);
 
-/* The index of the best design (highest efficiency among status ok), -1 if
- * none. */
+/* The index of the best design, -1 if none: the highest duty-weighted
+ * efficiency among the designs of status ok that boost at every duty point
+ * (region valid), else among those of status ok. */
 long cb_sweep_best(const cb_sweep_result *r);
 
 /* MPI: when camboost is built with CAMBOOST_MPI and the process was started

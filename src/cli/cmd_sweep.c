@@ -13,13 +13,15 @@
 #include "progress.h"
 
 static const char sweep_help[] =
-    "usage: camboost sweep -c SWEEP.ini [-o DIR] [--threads N] [--resume] [--no-plots]\n"
-    "                      [--quiet] [--json]\n\n"
+    "usage: camboost sweep -c SWEEP.ini [-o DIR] [--threads N] [--resume] [--hdf5]\n"
+    "                      [--no-plots] [--quiet] [--json]\n\n"
     "Evaluate a design of experiments over design keys (full factorial, Latin\n"
     "hypercube or Sobol sequence), each design over its duty points, and write, in DIR:\n"
     "  sweep.csv        one row per design in index order: index, the varied keys,\n"
     "                   status and reason, duty-weighted efficiency, ratio range,\n"
     "                   ripple, p3 margin, speed, cam limits, envelope, mass\n"
+    "  sweep.h5         with --hdf5: sweep.csv, effects and sensitivity as HDF5\n"
+    "                   datasets (groups /sweep, /effects, /sensitivity)\n"
     "  effects.csv      main effects: the mean of each metric per level or quantile\n"
     "                   bin of each key\n"
     "  sensitivity.csv  first-order sensitivity indices (correlation ratio)\n"
@@ -33,6 +35,7 @@ static const char sweep_help[] =
     "                     not depend on it, nor on the number of MPI ranks\n"
     "  --resume           go on from DIR/sweep.journal, the designs a stopped run of\n"
     "                     the same sweep file completed (another study is refused)\n"
+    "  --hdf5             also write sweep.h5 (needs a camboost built with HDF5)\n"
     "  --no-plots         data only, no gnuplot script or picture\n"
     "  --quiet            no progress bar\n"
     "  --json             summary as JSON on stdout\n\n"
@@ -43,7 +46,7 @@ static const char sweep_help[] =
 
 typedef struct sweep_opts {
     const char *config, *outdir;
-    int threads, resume, no_plots, quiet, json;
+    int threads, resume, no_plots, quiet, json, hdf5;
 } sweep_opts;
 
 static void on_progress(void *ctx, size_t n) { progress_add(ctx, n); }
@@ -80,6 +83,7 @@ static int run_sweep(int argc, char **argv)
         {"--output", "-o", CLI_TEXT, &o.outdir},
         {"--threads", NULL, CLI_INT, &o.threads, 0, 4096},
         {"--resume", NULL, CLI_FLAG, &o.resume},
+        {"--hdf5", NULL, CLI_FLAG, &o.hdf5},
         {"--no-plots", NULL, CLI_FLAG, &o.no_plots},
         {"--quiet", NULL, CLI_FLAG, &o.quiet},
         {"--json", NULL, CLI_FLAG, &o.json},
@@ -91,6 +95,9 @@ static int run_sweep(int argc, char **argv)
         return cli_fail(CLI_USAGE, "sweep: -c SWEEP.ini is required (see camboost sweep --help)");
     if (!o.outdir[0])
         return cli_fail(CLI_USAGE, "sweep: -o needs a directory");
+    if (o.hdf5 && !cb_hdf5_available())
+        return cli_fail(CLI_USAGE, "sweep: --hdf5: this camboost was built without HDF5 "
+                                   "(libhdf5-dev)");
 
     static cb_sweep_settings s; /* large: not on the stack */
     cb_error err;
@@ -129,6 +136,7 @@ static int run_sweep(int argc, char **argv)
     cb_write_options wo;
     cb_write_options_default(&wo);
     wo.plots = !o.no_plots;
+    wo.hdf5 = o.hdf5;
     cb_write_report rep;
     if (cb_sweep_write(&r, o.outdir, &wo, &rep, &err) != CB_OK) {
         rc = cli_fail_err(CLI_FAIL, &err);

@@ -95,11 +95,13 @@ done
 killed=0
 kill -0 $pid 2>/dev/null && kill -KILL $pid 2>/dev/null && killed=1
 wait $pid 2>/dev/null
+left=$(cat "$TMP/k/sweep.journal" 2>/dev/null | wc -l)
 if [ $killed -eq 1 ]; then
     run sweep -c "$TMP/fine.ini" -o "$TMP/k" --threads 2 --quiet --no-plots --resume --json
     [ "$rc" -eq 0 ] || { note "--resume after SIGKILL: exit $rc: $err"; ok=0; }
-    # at least the designs journalled before the kill (header + 3 rows) are taken
-    if [ "$journalled" -ge 4 ]; then
+    # the designs the journal holds at the kill are taken (a run killed after
+    # it finished and removed its journal leaves nothing to resume)
+    if [ -n "$left" ] && [ "$left" -ge 2 ]; then
         grep -q '"resumed": 0,' "$TMP/out" && { note "--resume after SIGKILL resumed nothing"; ok=0; }
     fi
     run sweep -c "$TMP/fine.ini" -o "$TMP/k2" --threads 2 --quiet --no-plots

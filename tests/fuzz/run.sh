@@ -31,7 +31,7 @@ for t in "${targets[@]}"; do
     mkdir -p "$art" "$work"
     log=$BUILD/fuzz-$t.log
     case $t in
-    design | settings) dict=(-dict="$SRC/tests/fuzz/design.dict") ;;
+    design | settings | study) dict=(-dict="$SRC/tests/fuzz/design.dict") ;;
     bench | profile | friction) dict=(-dict="$SRC/tests/fuzz/csv.dict") ;;
     options) dict=(-dict="$SRC/tests/fuzz/options.dict") ;;
     *) dict=() ;;
