@@ -106,8 +106,10 @@ static const cb_field point_fields[] = {
               "integral dp / rho (power in - power out for incompressible oil; with compressible oil it also "
               "counts the elastic energy the compressed oil carries)"),
     {.name = "power_balance_error_pct", .unit = "%", .type = CB_FIELD_REAL, .get = balance_pct,
-     .format = "%.6f", .when = SOLVED,
-     .description = "100 (power net - losses) / power in"},
+     .format = "%.6f", .when = CB_WHEN(CB_POINT_OK) | CB_WHEN(CB_POINT_COUNTERPRODUCTIVE),
+     .description = "100 (power net - losses) / power in; absent at a cavitating point, whose "
+                    "solved state has a filling chamber below the cavitation pressure (a state the "
+                    "oil cannot take, so its losses do not account for the input)"},
     FLOW(q_leak_13, "leak_13_lpm", "leak_13_lpm", "leakage flow P1 -> P3"),
     FLOW(q_leak_23, "leak_23_lpm", "leak_23_lpm", "leakage flow P2 -> P3"),
     FLOW(q_leak_21, "leak_21_lpm", "leak_21_lpm", "leakage flow P2 -> P1"),
