@@ -29,6 +29,7 @@
 #include "camboost/point.h"
 #include "camboost/report.h"
 #include "camboost/ripple.h"
+#include "camboost/simulate.h"
 #include "camboost/sizing.h"
 #include "camboost/status.h"
 #include "camboost/study.h"
