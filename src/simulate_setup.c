@@ -137,7 +137,9 @@ cb_status sim_setup(sim_model *sm, const cb_model *m,
     sm->rho = cb_fluid_density(fl, tk, s->p3);
     sm->nu = cb_fluid_kinematic_viscosity(fl, tk, s->p3);
     sm->mu = cb_fluid_dynamic_viscosity(fl, tk, s->p3);
-    sm->leak_nu = cb_leak_ring(1.0, 1.0, cb_fluid_kinematic_viscosity(fl, tk, 0.0), d->leak_exponent);
+    /* eq. 12 at the viscosity every other sub-model uses (temperature and
+     * p3), as the quasi-static model */
+    sm->leak_nu = cb_leak_ring(1.0, 1.0, sm->nu, d->leak_exponent);
     sm->p_cav = cb_fluid_cavitation_pressure(fl);
     sm->re_crit = d->critical_reynolds;
     sm->k0 = s->bulk_scale * fl->p.bulk_modulus0_pa;

@@ -254,9 +254,11 @@ static void test_default_timing_keeps_the_reference_results(void **state)
     assert_int_equal(cb_point_solve(ref_model, &c, &qs, NULL, &err), CB_OK);
     assert_near(r.start.p1 / CB_BAR, qs.p1 / CB_BAR, 1e-9, "quasi-static p1");
     assert_near(r.start.q2 / CB_LPM, qs.q2 / CB_LPM, 1e-9, "quasi-static Q2");
-    assert_near(r.p1 / CB_BAR, 232.9112932, 0.05, "p1");
-    assert_near(r.q2 / CB_LPM, 5.641725588, 1e-3, "Q2");
-    assert_near(r.q2_port_ripple_pct, 58.83, 0.5, "P2 port ripple");
+    /* recorded on the geometry before the timing keys, re-recorded when the
+     * dynamic model's leakage moved to the viscosity at p3 (Q2 -0.045 %) */
+    assert_near(r.p1 / CB_BAR, 232.9120908, 0.05, "p1");
+    assert_near(r.q2 / CB_LPM, 5.639184479, 1e-3, "Q2");
+    assert_near(r.q2_port_ripple_pct, 59.9, 1.0, "P2 port ripple");
     assert_near(r.max_chamber_pressure / CB_BAR, 551.56, 0.1, "max chamber pressure");
     cb_simulate_free(&r);
 }

@@ -54,8 +54,8 @@
  *    and block drilling at the instantaneous chamber flow;
  *  - lines are capacitances (no inertance), rigid unless line_stiffness;
  *    P3 through a linear supply resistance (0.14 bar at 14 L/min);
- *  - isothermal; density and viscosity at p3, leakage at the viscosity of
- *    the quasi-static model's eq. 12; cavitation as a modulus that falls to
+ *  - isothermal; density and viscosity at p3, leakage (eq. 12) at that
+ *    viscosity too, as in the quasi-static model; cavitation as a modulus that falls to
  *    zero within a few tenths of a bar below the cavitation pressure;
  *  - the block angle is the independent variable: a rotor that stops ends
  *    the run (CB_ERR_NOT_CONVERGED, "the rotor stalls").
