@@ -7,6 +7,7 @@
 #include "camboost/calibrate.h"
 #include "camboost/output.h"
 #include "camboost/units.h"
+#include "compare_impl.h"
 #include "fields_impl.h"
 #include "output_impl.h"
 
@@ -93,21 +94,6 @@ const cb_field_table cb_calibrate_loo_fields = {
     .record_size = sizeof(cb_calibrate_loo),
 };
 
-static const cb_field stats_fields[] = {
-    CB_F_REAL(cb_compare_stats, min, "min", "%", 1.0, "%.4f", 0u, "smallest signed error"),
-    CB_F_REAL(cb_compare_stats, max, "max", "%", 1.0, "%.4f", 0u, "largest signed error"),
-    CB_F_REAL(cb_compare_stats, mean, "mean", "%", 1.0, "%.4f", 0u, "mean signed error"),
-    CB_F_INT(cb_compare_stats, n, "points", 0u, "points in the statistics"),
-};
-
-static const cb_field_table stats_table = {
-    .name = "calibrate_stats",
-    .description = "min / max / mean of eq. 15 errors",
-    .fields = stats_fields,
-    .n = CB_F_COUNT(stats_fields),
-    .record_size = sizeof(cb_compare_stats),
-};
-
 static const char *loo_mode_text(const void *r)
 {
     const char *s = cb_calibrate_loo_name(((const cb_calibrate *)r)->loo_mode);
@@ -153,9 +139,9 @@ static const cb_field calibrate_fields[] = {
     {.name = "loo_mode", .unit = "", .description = "leave-one-out: refit (a full refit without each point), linear (one Gauss-Newton step from the fit, linearised) or none",
      .type = CB_FIELD_TEXT, .text = loo_mode_text},
     {.name = "loo_pressure_error_pct", .unit = "%", .description = "statistics of the leave-one-out errors on p2",
-     .type = CB_FIELD_OBJECT, .offset = offsetof(cb_calibrate, loo_pressure), .sub = &stats_table},
+     .type = CB_FIELD_OBJECT, .offset = offsetof(cb_calibrate, loo_pressure), .sub = &cb_compare_stats_fields},
     {.name = "loo_flow_error_pct", .unit = "%", .description = "statistics of the leave-one-out errors on Q2",
-     .type = CB_FIELD_OBJECT, .offset = offsetof(cb_calibrate, loo_flow), .sub = &stats_table},
+     .type = CB_FIELD_OBJECT, .offset = offsetof(cb_calibrate, loo_flow), .sub = &cb_compare_stats_fields},
     {.name = "loo", .unit = "", .description = "every bench point of the fit left out and predicted (calibrate_loo)",
      .type = CB_FIELD_ARRAY, .offset = offsetof(cb_calibrate, loo), .sub = &cb_calibrate_loo_fields,
      .count_offset = offsetof(cb_calibrate, nloo), .flags = CB_FIELD_NO_TEXT},

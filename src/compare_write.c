@@ -8,6 +8,7 @@
 #include "camboost/compare.h"
 #include "camboost/output.h"
 #include "camboost/units.h"
+#include "compare_impl.h"
 #include "fields_impl.h"
 #include "output_impl.h"
 #include "plot.h"
@@ -82,7 +83,7 @@ static const cb_field stats_fields[] = {
     CB_F_INT(cb_compare_stats, n, "points", 0u, "points in the statistics"),
 };
 
-static const cb_field_table stats_table = {
+const cb_field_table cb_compare_stats_fields = {
     .name = "compare_stats",
     .description = "min / max / mean of eq. 15 over the included points (table 1)",
     .fields = stats_fields,
@@ -118,9 +119,9 @@ static const cb_field compare_fields[] = {
     CB_F_INT(cb_compare, nincluded, "points_in_statistics", 0u,
              "points simulated and counted (ok, counterproductive or cavitating)"),
     {.name = "pressure_error_pct", .unit = "%", .description = "table 1: errors on the outlet pressure p2",
-     .type = CB_FIELD_OBJECT, .offset = offsetof(cb_compare, pressure), .sub = &stats_table},
+     .type = CB_FIELD_OBJECT, .offset = offsetof(cb_compare, pressure), .sub = &cb_compare_stats_fields},
     {.name = "flow_error_pct", .unit = "%", .description = "table 1: errors on the outlet flow Q2",
-     .type = CB_FIELD_OBJECT, .offset = offsetof(cb_compare, flow), .sub = &stats_table},
+     .type = CB_FIELD_OBJECT, .offset = offsetof(cb_compare, flow), .sub = &cb_compare_stats_fields},
     {.name = "points", .unit = "", .description = "every bench point (compare_point)",
      .type = CB_FIELD_ARRAY, .offset = offsetof(cb_compare, points), .sub = &cb_compare_point_fields,
      .count_offset = offsetof(cb_compare, n), .flags = CB_FIELD_NO_TEXT},

@@ -279,3 +279,11 @@ void cli_warn_report(const cb_write_report *rep)
     if (rep && rep->warning[0])
         fprintf(stderr, "camboost: warning: %s\n", rep->warning);
 }
+
+const char *cli_num(char *buf, size_t n, const char *fmt, double v)
+{
+    snprintf(buf, n, "-");
+    if (isfinite(v))
+        snprintf(buf, n, fmt, fabs(v) < 0.005 ? 0.0 : v);
+    return buf;
+}

@@ -124,6 +124,10 @@ int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, size_
  * set them ("--p1"); cli_fail_err_map adds a command's own pairs
  * {parameter, option}. */
 int cli_fail_err(int code, const cb_error *err);
+
+/* A table cell: fmt of v into buf, "-" for a value that is not there
+ * (non-finite), and no "-0.00" (|v| < 0.005 prints as 0). Returns buf. */
+const char *cli_num(char *buf, size_t n, const char *fmt, double v);
 int cli_fail_err_map(int code, const cb_error *err, const char *const (*extra)[2], size_t n);
 
 /* Print the write report's warning (pictures not rendered) once, on stderr. */

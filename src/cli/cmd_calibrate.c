@@ -136,15 +136,6 @@ static double val(const char *table, const void *rec, const char *name)
     return cb_field_value(t, cb_field_find(t, name), rec); /* output units */
 }
 
-/* fmt of v, or "-" for a value that is not there; no "-0.00". */
-static const char *num(char *buf, size_t n, const char *fmt, double v)
-{
-    snprintf(buf, n, "-");
-    if (isfinite(v))
-        snprintf(buf, n, fmt, fabs(v) < 0.005 ? 0.0 : v);
-    return buf;
-}
-
 static void print_tables(const calibrate_opts *o, const cb_calibrate *r, const cb_write_report *rep)
 {
     char s[6][32];
@@ -155,8 +146,8 @@ static void print_tables(const calibrate_opts *o, const cb_calibrate *r, const c
            "(rms error %s %% -> %s %%)\n\n",
            r->status, val("calibrate", r, "iterations"), r->iterations == 1 ? "" : "s",
            val("calibrate", r, "evaluations"), val("calibrate", r, "cost_before"),
-           val("calibrate", r, "cost_after"), num(s[0], 32, "%.3f", val("calibrate", r, "rms_error_before_pct")),
-           num(s[1], 32, "%.3f", val("calibrate", r, "rms_error_after_pct")));
+           val("calibrate", r, "cost_after"), cli_num(s[0], 32, "%.3f", val("calibrate", r, "rms_error_before_pct")),
+           cli_num(s[1], 32, "%.3f", val("calibrate", r, "rms_error_after_pct")));
     printf("%-44s %14s %12s %14s  %s\n", "parameter", "value", "std error", "initial", "unit");
     for (int i = 0; i < r->nparams; i++) {
         const cb_calibrate_param *p = &r->params[i];
@@ -175,7 +166,7 @@ static void print_tables(const calibrate_opts *o, const cb_calibrate *r, const c
         for (int i = 0; i < r->nparams; i++) {
             printf("  %-44s", r->params[i].name);
             for (int k = 0; k < r->nparams; k++)
-                printf(" %7s", num(s[0], 32, "%+.3f", val("calibrate_corr", &r->corr[i * r->nparams + k], "correlation")));
+                printf(" %7s", cli_num(s[0], 32, "%+.3f", val("calibrate_corr", &r->corr[i * r->nparams + k], "correlation")));
             printf("\n");
         }
     }
@@ -185,10 +176,10 @@ static void print_tables(const calibrate_opts *o, const cb_calibrate *r, const c
     static const char *const rows[3][2] = {{"min", "min_pct"}, {"max", "max_pct"}, {"average", "mean_pct"}};
     for (int k = 0; k < 3; k++)
         printf("%-10s %9s %9s %9s %9s\n", rows[k][0],
-               num(s[0], 32, "%.2f", val("calibrate_table1", &r->table1[0], rows[k][1])),
-               num(s[1], 32, "%.2f", val("calibrate_table1", &r->table1[2], rows[k][1])),
-               num(s[2], 32, "%.2f", val("calibrate_table1", &r->table1[1], rows[k][1])),
-               num(s[3], 32, "%.2f", val("calibrate_table1", &r->table1[3], rows[k][1])));
+               cli_num(s[0], 32, "%.2f", val("calibrate_table1", &r->table1[0], rows[k][1])),
+               cli_num(s[1], 32, "%.2f", val("calibrate_table1", &r->table1[2], rows[k][1])),
+               cli_num(s[2], 32, "%.2f", val("calibrate_table1", &r->table1[1], rows[k][1])),
+               cli_num(s[3], 32, "%.2f", val("calibrate_table1", &r->table1[3], rows[k][1])));
     if (r->loo_mode != CB_CALIBRATE_LOO_NONE) {
         printf("\nLeave-one-out prediction errors (%s), in %%:\n",
                r->loo_mode == CB_CALIBRATE_LOO_REFIT ? "a full refit without each point"
@@ -200,8 +191,8 @@ static void print_tables(const calibrate_opts *o, const cb_calibrate *r, const c
         for (int k = 0; k < 3; k++) {
             const cb_field *sp = cb_field_find(fp->sub, st[k][1]);
             printf("%-10s %9s %9s\n", st[k][0],
-                   num(s[0], 32, "%.2f", cb_field_value(fp->sub, sp, &r->loo_pressure)),
-                   num(s[1], 32, "%.2f", cb_field_value(fq->sub, sp, &r->loo_flow)));
+                   cli_num(s[0], 32, "%.2f", cb_field_value(fp->sub, sp, &r->loo_pressure)),
+                   cli_num(s[1], 32, "%.2f", cb_field_value(fq->sub, sp, &r->loo_flow)));
         }
     }
     if (!o->quiet) {

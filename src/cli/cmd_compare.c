@@ -75,15 +75,6 @@ static double val(const cb_compare_point *p, const char *name)
     return cb_field_value(t, cb_field_find(t, name), p); /* output units */
 }
 
-/* fmt of v, or "-" for a value that is not there; no "-0.00". */
-static const char *num(char *buf, size_t n, const char *fmt, double v)
-{
-    snprintf(buf, n, "-");
-    if (isfinite(v))
-        snprintf(buf, n, fmt, fabs(v) < 0.005 ? 0.0 : v);
-    return buf;
-}
-
 static void print_tables(const compare_opts *o, const cb_compare *r, const cb_write_report *rep)
 {
     char s[4][32];
@@ -98,19 +89,19 @@ static void print_tables(const compare_opts *o, const cb_compare *r, const cb_wr
             printf("%5d %8.2f %9.3f %7.2f %7.1f | %8.2f %8s %7s | %7.3f %7s %7s | %s%s\n",
                    p->measured.line, val(p, "p1_bar"), val(p, "q1_lpm"), val(p, "p3_bar"),
                    val(p, "temp_c"), val(p, "p2_measured_bar"),
-                   num(s[0], 32, "%.2f", val(p, "p2_simulated_bar")),
-                   num(s[1], 32, "%+.2f", val(p, "pressure_error_pct")), val(p, "q2_measured_lpm"),
-                   num(s[2], 32, "%.3f", val(p, "q2_simulated_lpm")),
-                   num(s[3], 32, "%+.2f", val(p, "flow_error_pct")),
+                   cli_num(s[0], 32, "%.2f", val(p, "p2_simulated_bar")),
+                   cli_num(s[1], 32, "%+.2f", val(p, "pressure_error_pct")), val(p, "q2_measured_lpm"),
+                   cli_num(s[2], 32, "%.3f", val(p, "q2_simulated_lpm")),
+                   cli_num(s[3], 32, "%+.2f", val(p, "flow_error_pct")),
                    cb_point_status_name(p->status), p->included ? "" : " (excluded)");
         }
     }
     printf("\nSimulated vs measured value errors (eq. 15: 100 (sim - exp) / exp), %d point%s:\n",
            r->nincluded, r->nincluded == 1 ? "" : "s");
     printf("%-12s %9s %9s\n", "error in %", "pressure", "flow");
-    printf("%-12s %9s %9s\n", "min", num(s[0], 32, "%.2f", r->pressure.min), num(s[1], 32, "%.2f", r->flow.min));
-    printf("%-12s %9s %9s\n", "max", num(s[0], 32, "%.2f", r->pressure.max), num(s[1], 32, "%.2f", r->flow.max));
-    printf("%-12s %9s %9s\n", "average", num(s[0], 32, "%.2f", r->pressure.mean), num(s[1], 32, "%.2f", r->flow.mean));
+    printf("%-12s %9s %9s\n", "min", cli_num(s[0], 32, "%.2f", r->pressure.min), cli_num(s[1], 32, "%.2f", r->flow.min));
+    printf("%-12s %9s %9s\n", "max", cli_num(s[0], 32, "%.2f", r->pressure.max), cli_num(s[1], 32, "%.2f", r->flow.max));
+    printf("%-12s %9s %9s\n", "average", cli_num(s[0], 32, "%.2f", r->pressure.mean), cli_num(s[1], 32, "%.2f", r->flow.mean));
     if (r->n > r->nincluded) {
         printf("\nExcluded from the statistics (%d, no simulated outlet to compare):\n", r->n - r->nincluded);
         for (int i = 0; i < r->n; i++) {
