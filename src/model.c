@@ -31,6 +31,7 @@ void cb_model_free(cb_model *m)
         free(m->dh[c]);
         free(m->xi[c]);
         free(m->groove_drop[c]);
+        free(m->groove_k[c]);
     }
     for (int r = 0; r < 2; r++)
         for (int s = 0; s < 4; s++) {
@@ -231,6 +232,22 @@ static cb_status setup_groove_drops(cb_model *m)
                         drop[m->port[c][k] - 1][chan[i][c]] / nl;
             }
         }
+    }
+    /* Per lobe phase. The machine is symmetric under a block rotation of
+     * 2 pi / N_P that moves every piston to the next one's axis: the set of
+     * lobe phases at block step j is the set at the step 2 pi / N_P later,
+     * and every piston's lobe index moves by the same whole number of
+     * lobes, which the average over the N_L channel shifts above takes out.
+     * So the drop of piston i at step j depends on its phase k alone (the
+     * N_P values of one k agree to ~1e-16 of the largest; checked by
+     * tests/test_point.c on several piston/lobe numbers). */
+    for (int c = 0; c < 2; c++) {
+        m->groove_k[c] = calloc((size_t)n, sizeof *m->groove_k[c]);
+        if (!m->groove_k[c])
+            return CB_ERR_NOMEM;
+        for (int j = 0; j < n; j++)
+            for (int i = 0; i < np; i++)
+                m->groove_k[c][cb_tables_index(t, i, j)] += m->groove_drop[c][j * np + i] / np;
     }
     return CB_OK;
 }

@@ -51,6 +51,10 @@ struct cb_model {
     /* per block step j and piston i, [j * np + i]: groove drop per unit
      * rho * omega|omega| (averaged over the channel positions) */
     double *groove_drop[2];
+    /* the same per lobe-phase step k [k]: the mean of the N_P (j, i) with
+     * cb_tables_index(i, j) = k, which agree to round-off (see
+     * setup_groove_drops): the quasi-static pass evaluates each phase once */
+    double *groove_k[2];
     /* kinematic port-flow coefficients (into the machine, per unit omega,
      * m3/rad) for forward rotation: Q_in = K omega */
     double k_port[3];

@@ -413,10 +413,15 @@ static double min_p3_refined(const cb_model *m, const cb_conditions *c, const po
     if (cb_conditions_check(m, &c2, NULL) != CB_OK)
         return first;
     point_eval e2;
-    point_eval_init(&e2, m, &c2);
+    if (point_eval_init(&e2, m, &c2) != CB_OK) {
+        point_eval_free(&e2);
+        return first;
+    }
     point_search s;
     search(m, &c2, &e2, &s);
-    return s.rr == POINT_ROOT_OK ? fmax(first, e2.p_cav + e2.max_drop3) : first;
+    const double refined = s.rr == POINT_ROOT_OK ? fmax(first, e2.p_cav + e2.max_drop3) : first;
+    point_eval_free(&e2);
+    return refined;
 }
 
 /* An inverse form (the known pressure is not the feed's of a forward
@@ -431,9 +436,13 @@ static int other_solutions(const cb_model *m, const cb_conditions *c, const poin
     if (c->form == CB_FORM_P1_Q1 || c->losses == 0)
         return 0;
     point_eval e2;
-    point_eval_init(&e2, m, c);
+    if (point_eval_init(&e2, m, c) != CB_OK) {
+        point_eval_free(&e2);
+        return 0;
+    }
     double others[3];
     const int k = point_root_scan(&e2, s->rc.orient, s->x_min, s->x_max, s->span, x, others, 3);
+    point_eval_free(&e2);
     if (k == 0)
         return 0;
     int below = 0;
@@ -516,7 +525,10 @@ static cb_status solve_once(const cb_model *m, const cb_conditions *c, double t_
         return st;
     zero_point(p, c);
     point_eval e;
-    point_eval_init(&e, m, c);
+    if (point_eval_init(&e, m, c) != CB_OK) {
+        point_eval_free(&e);
+        return cb_error_set(err, CB_ERR_NOMEM, "out of memory");
+    }
     p->viscosity = e.nu;
     p->density = e.rho;
 
@@ -528,6 +540,7 @@ static cb_status solve_once(const cb_model *m, const cb_conditions *c, double t_
     if (!ok) {
         for (int k = 1; k <= 3; k++)
             free(q[k]);
+        point_eval_free(&e);
         return cb_error_set(err, CB_ERR_NOMEM, "out of memory");
     }
     for (int k = 1; k <= 3; k++)
@@ -621,5 +634,6 @@ done:
         p->t1 = p->t2 = p->t3 = p->t_oil = t_in;
     for (int k = 1; k <= 3; k++)
         free(q[k]);
+    point_eval_free(&e);
     return out;
 }

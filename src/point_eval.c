@@ -5,6 +5,7 @@
  * (eqs. 6, 9-11), the torque, the rotor load and the bearing moment. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "camboost/compress.h"
@@ -26,9 +27,12 @@ static double cof_eval(void *ctx, double speed, double load)
     return cof < CB_COF_MAX ? cof : CB_COF_MAX; /* fmin(CB_COF_MAX, cof), NaN too, inlined */
 }
 
-void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c)
+cb_status point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c)
 {
     memset(e, 0, sizeof *e);
+    e->step = malloc((size_t)m->steps * sizeof *e->step);
+    if (!e->step)
+        return CB_ERR_NOMEM;
     e->m = m;
     e->c = c;
     e->losses = c->losses;
@@ -54,6 +58,13 @@ void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c)
         e->fp = (cb_piston_friction_prep){&m->rb_prep, &m->pb_prep, &m->rb, &m->pb,
                                           e->mu, m->d.rb_scale, m->d.pb_scale, CB_COF_MAX};
     }
+    return CB_OK;
+}
+
+void point_eval_free(point_eval *e)
+{
+    free(e->step);
+    e->step = NULL;
 }
 
 double point_ring(const point_eval *e, double alpha, double dp)
@@ -114,17 +125,83 @@ double point_switch_volume(const point_eval *e, const cb_switch *w)
 }
 
 /* Drop from the port to the chamber for chamber inflow q. */
-static double chamber_drop(const point_eval *e, int c, int j, int i, int k, double q)
+static double chamber_drop(const point_eval *e, int c, int k, double q)
 {
     const cb_model *m = e->m;
     if (!(e->losses & CB_LOSS_THROTTLING) || q == 0.0)
         return 0.0;
-    const double groove = e->rho * e->omega * fabs(e->omega) *
-                          m->groove_drop[c][j * m->np + i];
+    const double groove = e->rho * e->omega * fabs(e->omega) * m->groove_k[c][k];
     const double drill = cb_minor_loss_dp(q, m->drill_area[c], m->d.xi_drilling, e->rho);
     const double valve = cb_orifice_dp(q, m->area[c][k], m->dh[c][k], m->xi[c][k],
                                        e->rho, e->nu, m->d.critical_reynolds);
     return groove + drill + valve;
+}
+
+/* One lobe phase k of a pass: a piston there has the same chamber drops
+ * and force balance whichever piston and block step it is (the groove
+ * drops depend on the phase alone, model.c), so a pass evaluates each of
+ * the n phases once and the N_P pistons read them. Fills e->step[k];
+ * the per-phase extremes (filling pressures, P3 drop, friction asked)
+ * are kept here. */
+static void phase_eval(point_eval *e, int k, double *throttle)
+{
+    const cb_model *m = e->m;
+    const cb_tables *t = m->t;
+    const double area[2] = {t->area_annulus, t->area_foot};
+    const double w = e->omega;
+    point_step *s = &e->step[k];
+    const cb_kin *kin = &t->kin[k];
+    for (int c = 0; c < 2; c++) {
+        const int port = m->port[c][k];
+        const double q = area[c] * kin->drho * w;
+        const double dp = chamber_drop(e, c, k, q);
+        s->q[c] = q;
+        s->pch[c] = e->p[port] - dp;
+        throttle[port] += dp * q;
+        if (q > 0.0) {
+            e->min_fill = fmin(e->min_fill, s->pch[c]);
+            e->min_fill_port[port] = fmin(e->min_fill_port[port], s->pch[c]);
+            if (port == 3)
+                e->max_drop3 = fmax(e->max_drop3, dp);
+        }
+    }
+    cb_piston_forces *f = &s->f;
+    const int friction = (e->losses & CB_LOSS_FRICTION) != 0;
+    /* geometry checked at model build, states finite by construction;
+     * = cb_piston_force_balance_trusted with e->fr (cof_eval) */
+    const cb_status st = cb_piston_force_balance_step(&e->geom, &m->fstep[k], w, s->pch[CB_HEAD],
+                                                      s->pch[CB_FOOT], e->p[3],
+                                                      friction ? &e->fp : NULL, f);
+    s->state = POINT_STEP_LOADED;
+    if (st != CB_OK) {
+        /* a lock with almost no net load is an unloaded piston at a load
+         * reversal, not self-locking: like lift-off, it transmits nothing
+         * at that angle */
+        if (f->regime == CB_PISTON_LIFTOFF ||
+            (f->regime == CB_PISTON_LOCKED && fabs(f->hydraulic_force_n) < CB_UNLOADED_LOCK_SHARE * e->load_scale)) {
+            s->state = POINT_STEP_UNLOADED;
+            memset(f, 0, sizeof *f);
+        } else {
+            s->state = POINT_STEP_LOCKED;
+        }
+    } else if (friction) {
+        /* what the balance asked of the curves, for the fit-range warnings
+         * (point_warn.c): the converged loads and speeds */
+        point_friction_track(&e->frb, cb_friction_sommerfeld(e->mu, f->speed_rb_ms, f->pstar_rb_pa),
+                             f->pstar_rb_pa);
+        point_friction_track(&e->fpb, cb_friction_sommerfeld(e->mu, f->speed_pb_ms, f->pstar_pbh_pa),
+                             f->pstar_pbh_pa);
+        point_friction_track(&e->fpb, cb_friction_sommerfeld(e->mu, f->speed_pb_ms, f->pstar_pbf_pa),
+                             f->pstar_pbf_pa);
+    }
+    s->qh = s->qf = 0.0;
+    if (e->q_in[1] && (e->losses & CB_LOSS_LEAKAGE)) {
+        /* instantaneous ring leakage (eq. 12), into the machine from the
+         * higher-pressure side */
+        const int hp = m->port[CB_HEAD][k], fp = m->port[CB_FOOT][k];
+        s->qh = point_ring(e, m->d.head_ring_alpha, e->p[hp] - e->p[3]);
+        s->qf = point_ring(e, m->d.foot_ring_alpha, e->p[fp] - e->p[hp]);
+    }
 }
 
 /* One pass over the lobe period at the current state. Returns 0 on a
@@ -134,7 +211,6 @@ static int sweep(point_eval *e)
     const cb_model *m = e->m;
     const cb_tables *t = m->t;
     const int n = m->steps, np = m->np;
-    const double area[2] = {t->area_annulus, t->area_foot};
     const double w = e->omega;
     double torque = 0.0, rb = 0.0, pb = 0.0, fr_sum = 0.0;
     double throttle[4] = {0};
@@ -150,96 +226,60 @@ static int sweep(point_eval *e)
     for (int k = 1; k <= 3; k++)
         if (e->q_in[k])
             memset(e->q_in[k], 0, (size_t)n * sizeof *e->q_in[k]);
-    const int friction = (e->losses & CB_LOSS_FRICTION) != 0;
+    for (int k = 0; k < n; k++)
+        phase_eval(e, k, throttle);
+    /* every phase is visited by each of the N_P pistons once a period */
+    for (int k = 1; k <= 3; k++)
+        throttle[k] *= np;
     for (int j = 0; j < n; j++) {
         double load_x = 0.0, load_y = 0.0;
         for (int i = 0; i < np; i++) {
             const int k = cb_tables_index(t, i, j);
-            const cb_kin *kin = &t->kin[k];
-            double pch[2];
-            for (int c = 0; c < 2; c++) {
-                const int port = m->port[c][k];
-                const double q = area[c] * kin->drho * w;
-                const double dp = chamber_drop(e, c, j, i, k, q);
-                pch[c] = e->p[port] - dp;
-                throttle[port] += dp * q;
-                if (q > 0.0) {
-                    e->min_fill = fmin(e->min_fill, pch[c]);
-                    e->min_fill_port[port] = fmin(e->min_fill_port[port], pch[c]);
-                    if (port == 3)
-                        e->max_drop3 = fmax(e->max_drop3, dp);
-                }
-                if (e->q_in[port])
-                    e->q_in[port][j] += q;
+            const point_step *s = &e->step[k];
+            if (s->state == POINT_STEP_LOCKED) {
+                e->locked = 1;
+                e->locked_step = k;
+                snprintf(e->why, sizeof e->why,
+                         "piston %d self-locks at %.1f deg (pressure angle + friction too large; chambers %.0f / %.0f bar)",
+                         i + 1, k * t->dpsi * 180.0 / M_PI, s->pch[0] / CB_BAR, s->pch[1] / CB_BAR);
+                return 0;
             }
-            cb_piston_forces f;
-            /* geometry checked at model build, states finite by construction;
-             * = cb_piston_force_balance_trusted with e->fr (cof_eval) */
-            cb_status st = cb_piston_force_balance_step(&e->geom, &m->fstep[k], w, pch[CB_HEAD],
-                                                        pch[CB_FOOT], e->p[3],
-                                                        friction ? &e->fp : NULL, &f);
-            if (st != CB_OK) {
-                /* a lock with almost no net load is an unloaded piston at a
-                 * load reversal, not self-locking: like lift-off, it
-                 * transmits nothing at that angle */
-                const double scale = e->load_scale;
-                if (f.regime == CB_PISTON_LIFTOFF ||
-                    (f.regime == CB_PISTON_LOCKED && fabs(f.hydraulic_force_n) < CB_UNLOADED_LOCK_SHARE * scale)) {
-                    e->liftoff++;
-                    memset(&f, 0, sizeof f);
-                } else {
-                    e->locked = 1;
-                    e->locked_step = k;
-                    snprintf(e->why, sizeof e->why,
-                             "piston %d self-locks at %.1f deg (pressure angle + friction too large; chambers %.0f / %.0f bar)",
-                             i + 1, k * t->dpsi * 180.0 / M_PI, pch[0] / CB_BAR, pch[1] / CB_BAR);
-                    return 0;
-                }
-            }
-            if (friction) {
-                /* what the balance asked of the curves, for the fit-range
-                 * warnings (point_warn.c): the converged loads and speeds */
-                point_friction_track(&e->frb, cb_friction_sommerfeld(e->mu, f.speed_rb_ms, f.pstar_rb_pa),
-                                     f.pstar_rb_pa);
-                point_friction_track(&e->fpb, cb_friction_sommerfeld(e->mu, f.speed_pb_ms, f.pstar_pbh_pa),
-                                     f.pstar_pbh_pa);
-                point_friction_track(&e->fpb, cb_friction_sommerfeld(e->mu, f.speed_pb_ms, f.pstar_pbf_pa),
-                                     f.pstar_pbf_pa);
-            }
-            torque += f.torque_nm;
-            rb += f.power_rb_w;
-            pb += f.power_pb_w;
+            e->liftoff += s->state == POINT_STEP_UNLOADED;
+            const cb_piston_forces *f = &s->f;
+            torque += f->torque_nm;
+            rb += f->power_rb_w;
+            pb += f->power_pb_w;
             /* rotor load in the block frame (piston axis at 2 pi i / N_P) */
             const double ca = m->axis_cos[i], sa = m->axis_sin[i];
-            load_x += f.force_radial_n * ca - f.force_tangential_n * sa;
-            load_y += f.force_radial_n * sa + f.force_tangential_n * ca;
-            if (e->q_in[1] && (e->losses & CB_LOSS_LEAKAGE)) {
-                /* instantaneous ring leakage (eq. 12), into the machine
-                 * from the higher-pressure side */
+            load_x += f->force_radial_n * ca - f->force_tangential_n * sa;
+            load_y += f->force_radial_n * sa + f->force_tangential_n * ca;
+            if (e->q_in[1]) {
                 const int hp = m->port[CB_HEAD][k], fp = m->port[CB_FOOT][k];
-                const double qh = point_ring(e, m->d.head_ring_alpha, e->p[hp] - e->p[3]);
-                const double qf = point_ring(e, m->d.foot_ring_alpha, e->p[fp] - e->p[hp]);
-                /* a volume at its path's first-named port (see leaks()),
-                 * the same mass where it arrives */
-                const double *rp = e->rho_p;
-                const int ref = fp == 3 ? hp : hp == 3 ? fp : 2;
-                e->q_in[hp][j] += qh;
-                e->q_in[3][j] -= qh * rp[hp] / rp[3];
-                e->q_in[fp][j] += qf * rp[ref] / rp[fp];
-                e->q_in[hp][j] -= qf * rp[ref] / rp[hp];
+                e->q_in[hp][j] += s->q[CB_HEAD];
+                e->q_in[fp][j] += s->q[CB_FOOT];
+                if (e->losses & CB_LOSS_LEAKAGE) {
+                    /* a volume at its path's first-named port (see
+                     * leaks()), the same mass where it arrives */
+                    const double *rp = e->rho_p;
+                    const int ref = fp == 3 ? hp : hp == 3 ? fp : 2;
+                    e->q_in[hp][j] += s->qh;
+                    e->q_in[3][j] -= s->qh * rp[hp] / rp[3];
+                    e->q_in[fp][j] += s->qf * rp[ref] / rp[fp];
+                    e->q_in[hp][j] -= s->qf * rp[ref] / rp[hp];
+                }
             }
             if (e->rec) {
                 cb_point_angles *r = e->rec;
                 for (int jr = j; jr < r->steps; jr += n) {
                     const int o = jr * np + i;
-                    r->p_head[o] = pch[0];
-                    r->p_foot[o] = pch[1];
-                    r->r_cam[o] = f.r_cam_n;
-                    r->r_pbh[o] = f.r_pbh_n;
-                    r->r_pbf[o] = f.r_pbf_n;
-                    r->cof_rb[o] = f.cof_rb;
-                    r->cof_pb[o] = 0.5 * (f.cof_pbh + f.cof_pbf);
-                    r->torque[o] = f.torque_nm;
+                    r->p_head[o] = s->pch[0];
+                    r->p_foot[o] = s->pch[1];
+                    r->r_cam[o] = f->r_cam_n;
+                    r->r_pbh[o] = f->r_pbh_n;
+                    r->r_pbf[o] = f->r_pbf_n;
+                    r->cof_rb[o] = f->cof_rb;
+                    r->cof_pb[o] = 0.5 * (f->cof_pbh + f->cof_pbf);
+                    r->torque[o] = f->torque_nm;
                 }
             }
         }

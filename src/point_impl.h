@@ -169,6 +169,22 @@ typedef struct point_friction {
     double p_work, p_max, s_max;
 } point_friction;
 
+/* One lobe phase of a pass (src/point_eval.c): what a piston there does. */
+typedef enum point_step_state {
+    POINT_STEP_LOADED,   /* the force balance holds */
+    POINT_STEP_UNLOADED, /* lifted off, or locked with almost no load:
+                            transmits nothing */
+    POINT_STEP_LOCKED    /* self-locks under load: the pass fails */
+} point_step_state;
+
+typedef struct point_step {
+    double q[2];      /* chamber inflow [head, foot], m3/s */
+    double pch[2];    /* chamber pressures, Pa */
+    double qh, qf;    /* ring leaks of the instantaneous record (eq. 12) */
+    cb_piston_forces f;
+    point_step_state state;
+} point_step;
+
 /* Everything one pass at a trial state needs and produces. Built by
  * point_eval_init, which also points `fr` at `frb`/`fpb`: do not copy. */
 typedef struct point_eval {
@@ -204,11 +220,16 @@ typedef struct point_eval {
     double *q_in[4];     /* optional per-step port flows (lobe period) */
     cb_point_angles *rec;
     int sweeps;
+    point_step *step;    /* per lobe phase [m->steps], owned */
 } point_eval;
 
 /* Zero e and set it up for conditions c on model m (oil properties at p3
- * and the temperature, friction curves, loss mask, direction). */
-void point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c);
+ * and the temperature, friction curves, loss mask, direction). CB_ERR_NOMEM
+ * when its per-phase scratch cannot be had; free with point_eval_free. */
+cb_status point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c);
+
+/* Free what point_eval_init allocated (e may be zeroed or half-built). */
+void point_eval_free(point_eval *e);
 
 /* eq. 12, one ring or land of coefficient alpha across dp, at the oil's
  * viscosity at p3 (= cb_leak_ring(alpha, dp, nu, x)). */
