@@ -225,6 +225,14 @@ void cb_calc_input_describe(const cb_calc *c, size_t i, char *buf, size_t n)
     {.name = nm, .short_name = sh, .unit = un, .description = desc,              \
      .type = CB_CALC_REAL, .flags = CB_CALC_DEFAULT_DESIGN | CB_CALC_MIN_OPEN,    \
      .min = lo, .max = hi, .scale = sc, .default_text = "the design's " key}
+/* The pressure the oil's viscosity and density are taken at: the machine
+ * model takes them at p3 (docs/model.md §8.5), so the default is the
+ * default conditions' p3 and a calculator agrees with what a point uses. */
+#define OIL_P_INPUT                                                              \
+    {.name = "p_bar", .short_name = "p", .unit = "bar",                           \
+     .description = "oil pressure (gauge) for the viscosity and density; the machine model takes p3", \
+     .type = CB_CALC_REAL, .min = 0.0, .max = 10000.0, .scale = CB_BAR,           \
+     .default_value = CB_CONDITIONS_P3_DEFAULT_BAR}
 #define REQ CB_CALC_REQUIRED
 #define OPEN CB_CALC_MIN_OPEN
 
@@ -433,7 +441,7 @@ TABLE(cb_calc_bearing_fields, "calc_bearing", BRG,
 
 /* ---- orifice ---------------------------------------------------------------------- */
 
-enum { OR_Q, OR_D, OR_XI, OR_CD, OR_TEMP, OR_RECRIT };
+enum { OR_Q, OR_D, OR_XI, OR_CD, OR_TEMP, OR_RECRIT, OR_P };
 static const cb_calc_input orifice_inputs[] = {
     REAL_IN("q_lpm", "q", "L/min", REQ | OPEN, 0.0, 1e5, CB_LPM, "flow"),
     REAL_IN("d_mm", "d", "mm", REQ | OPEN, 0.0, 1000.0, CB_MM,
@@ -448,6 +456,7 @@ static const cb_calc_input orifice_inputs[] = {
     {.name = "re_crit", .short_name = "re_crit", .unit = "", .description = "critical Reynolds number",
      .type = CB_CALC_REAL, .flags = CB_CALC_DEFAULT_DESIGN, .min = 1.0, .max = 1e4,
      .default_text = "the design's [distributor] critical_reynolds"},
+    OIL_P_INPUT,
 };
 
 static cb_status orifice_compute(const cb_calc_inputs *in, const cb_design *d, void *out,
@@ -468,14 +477,16 @@ static cb_status orifice_compute(const cb_calc_inputs *in, const cb_design *d, v
     const double re_crit = given(in, OR_RECRIT) ? val(in, OR_RECRIT) : d->critical_reynolds;
     const double q = si(in, OR_Q), dh = si(in, OR_D);
     const double area = CB_PI * dh * dh / 4.0;
-    const double rho = cb_fluid_density(&f, t_k, 0.0);
-    const double nu = cb_fluid_kinematic_viscosity(&f, t_k, 0.0);
+    const double p = si(in, OR_P);
+    const double rho = cb_fluid_density(&f, t_k, p);
+    const double nu = cb_fluid_kinematic_viscosity(&f, t_k, p);
     cb_error e;
     if ((st = cb_orifice_check(area, dh, xi, rho, nu, re_crit, &e)) != CB_OK)
         return cb_error_set(err, st, "calc orifice: %.480s", e.message);
     r->q = q;
     r->diameter = dh;
     r->temp = t_k;
+    r->p = p;
     r->xi = xi;
     r->cd = 1.0 / sqrt(xi);
     r->re_crit = re_crit;
@@ -498,11 +509,12 @@ static const cb_field orifice_fields[] = {
     F_R(ORI, q, "q_lpm", "L/min", CB_LPM, "flow"),
     F_R(ORI, diameter, "d_mm", "mm", CB_MM, "orifice diameter"),
     F_TEMP(ORI, temp, "temp_c", "oil temperature"),
+    F_R(ORI, p, "p_bar", "bar", CB_BAR, "oil pressure (gauge) of the viscosity and density"),
     F_R(ORI, xi, "xi", "", 1.0, "loss coefficient on the orifice velocity"),
     F_R(ORI, cd, "cd", "", 1.0, "discharge coefficient 1/sqrt(xi)"),
     F_R(ORI, re_crit, "re_crit", "", 1.0, "critical Reynolds number"),
-    F_R(ORI, nu, "nu_cst", "cSt", CB_CST, "kinematic viscosity at 0 bar gauge"),
-    F_R(ORI, rho, "density_kgm3", "kg/m3", 1.0, "density at 0 bar gauge"),
+    F_R(ORI, nu, "nu_cst", "cSt", CB_CST, "kinematic viscosity at p_bar"),
+    F_R(ORI, rho, "density_kgm3", "kg/m3", 1.0, "density at p_bar"),
     F_R(ORI, area, "area_mm2", "mm2", CB_MM2, "orifice area"),
     F_R(ORI, velocity, "velocity_m_s", "m/s", 1.0, "velocity Q/A"),
     F_R(ORI, reynolds, "reynolds", "", 1.0, "Reynolds number V d / nu"),
@@ -576,7 +588,7 @@ TABLE(cb_calc_overlap_fields, "calc_overlap", OVL,
 
 /* ---- ring ------------------------------------------------------------------------- */
 
-enum { RG_DP, RG_ALPHA, RG_TEMP, RG_EXPONENT };
+enum { RG_DP, RG_ALPHA, RG_TEMP, RG_EXPONENT, RG_P };
 static const cb_calc_input ring_inputs[] = {
     REAL_IN("dp_bar", "dp", "bar", REQ, -10000.0, 10000.0, CB_BAR, "pressure difference across the ring"),
     {.name = "alpha_lpm_per_bar", .short_name = "alpha", .unit = "L/min/bar", .type = CB_CALC_REAL,
@@ -587,6 +599,7 @@ static const cb_calc_input ring_inputs[] = {
     {.name = "exponent", .short_name = "exponent", .unit = "", .type = CB_CALC_REAL,
      .description = "viscosity exponent x (0.4 in the paper)", .flags = CB_CALC_DEFAULT_DESIGN,
      .min = -2.0, .max = 2.0, .default_text = "the design's [seals] viscosity_exponent"},
+    OIL_P_INPUT,
 };
 
 static cb_status ring_compute(const cb_calc_inputs *in, const cb_design *d, void *out, cb_error *err)
@@ -601,7 +614,8 @@ static cb_status ring_compute(const cb_calc_inputs *in, const cb_design *d, void
     r->exponent = given(in, RG_EXPONENT) ? val(in, RG_EXPONENT) : d->leak_exponent;
     r->dp = si(in, RG_DP);
     r->temp = t_k;
-    r->nu = cb_fluid_kinematic_viscosity(&f, t_k, 0.0);
+    r->p = si(in, RG_P);
+    r->nu = cb_fluid_kinematic_viscosity(&f, t_k, r->p);
     r->leakage = cb_leak_ring(r->alpha, r->dp, r->nu, r->exponent);
     return CB_OK;
 }
@@ -613,7 +627,8 @@ static const cb_field ring_fields[] = {
     F_R(RNG, alpha, "alpha_lpm_per_bar", "L/min/bar", LPM_PER_BAR, "ring coefficient alpha_r at 1 cSt"),
     F_R(RNG, dp, "dp_bar", "bar", CB_BAR, "pressure difference across the ring"),
     F_TEMP(RNG, temp, "temp_c", "oil temperature"),
-    F_R(RNG, nu, "nu_cst", "cSt", CB_CST, "kinematic viscosity at 0 bar gauge"),
+    F_R(RNG, p, "p_bar", "bar", CB_BAR, "oil pressure (gauge) of the viscosity"),
+    F_R(RNG, nu, "nu_cst", "cSt", CB_CST, "kinematic viscosity at p_bar"),
     F_R(RNG, exponent, "exponent", "", 1.0, "viscosity exponent x"),
     F_R(RNG, leakage, "leakage_lpm", "L/min", CB_LPM, "leakage Q = alpha dp nu^x (eq. 12)"),
 };
@@ -647,7 +662,8 @@ static const cb_calc calcs[] = {
      INPUTS(overlap_inputs), &cb_calc_overlap_fields, 0, overlap_compute},
     {"ring", "sealing-ring leakage, eq. 12",
      "Leakage past one sealing ring, eq. 12: Q = alpha dp nu^x, nu in cSt at the\n"
-     "oil temperature and 0 bar gauge (as in the operating-point model).\n",
+     "oil temperature and --p (default the default p3, where the operating-point\n"
+     "model takes the oil).\n",
      INPUTS(ring_inputs), &cb_calc_ring_fields, 1, ring_compute},
 };
 #define NCALC CB_F_COUNT(calcs)

@@ -123,7 +123,7 @@ typedef struct cb_calc_bearing_result { /* table "calc_bearing" */
 
 typedef struct cb_calc_orifice_result { /* table "calc_orifice" */
     cb_calc_result_head head;
-    double q, diameter, temp;         /* m3/s, m, K */
+    double q, diameter, temp, p;      /* m3/s, m, K, Pa (gauge: the oil's state) */
     double xi, cd, re_crit;
     double nu, rho, area, velocity, reynolds; /* m2/s, kg/m3, m2, m/s, - */
     char regime[16];                  /* "laminar" or "turbulent" */
@@ -142,7 +142,7 @@ typedef struct cb_calc_overlap_result { /* table "calc_overlap" */
 typedef struct cb_calc_ring_result {  /* table "calc_ring" */
     cb_calc_result_head head;
     double alpha;                     /* (m3/s)/Pa at 1 cSt, as cb_leak_ring takes it */
-    double dp, temp, nu, exponent;    /* Pa, K, m2/s, - */
+    double dp, temp, p, nu, exponent; /* Pa, K, Pa (gauge: the oil's state), m2/s, - */
     double leakage;                   /* m3/s */
 } cb_calc_ring_result;
 

@@ -197,6 +197,27 @@ expect_ok "ring options"
 close_to "ring x = 0: Q = alpha dp" "$(jget leakage_lpm)" 0.018 1e-8
 run calc ring --dp 200
 expect_ok "ring table" "leakage_lpm"
+# one oil: by default the calculators take the viscosity where the operating
+# point does (p3), and the Barus effect raises it with the pressure
+run point --p1 200 --q1 20 --json
+nu_point=$(jget oil_viscosity_cst)
+rho_point=$(jget oil_density_kgm3)
+run calc ring --dp 200 --json
+close_to "ring viscosity = the point's (at p3 = 20 bar)" "$(jget nu_cst)" "$nu_point" 1e-9
+run calc orifice --q 20 --d 2 --json
+close_to "orifice viscosity = the point's" "$(jget nu_cst)" "$nu_point" 1e-9
+close_to "orifice density = the point's" "$(jget density_kgm3)" "$rho_point" 1e-9
+run calc ring --dp 200 --p 0 --json
+nu0=$(jget nu_cst)
+run calc ring --dp 200 --p 300 --json
+if awk -v a="$nu0" -v b="$(jget nu_cst)" -v c="$nu_point" 'BEGIN { exit !(a < c && c < b) }'; then
+    done_case 1
+else
+    note "ring viscosity does not rise with --p (0, 20, 300 bar): $nu0, $nu_point, $(jget nu_cst)"
+    done_case 0
+fi
+run calc ring --dp 200 --p -5
+expect_usage_error "ring --p below 0" "--p -5" "out of range"
 
 # ---- bad input -----------------------------------------------------------------
 run calc oil --temp 180
