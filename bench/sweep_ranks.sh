@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Sweep throughput across processes (make bench): the same 480-design Latin
 # hypercube as one process on 1 and 2 threads, then under `mpirun -n 2` and
-# `-n 3` (rank 0 hands out designs and writes, the others evaluate: N ranks
-# give N - 1 workers), each on 1 thread. Prints designs per second and checks
+# `-n 3` (rank 0 hands out designs, writes, and evaluates designs between
+# messages: N ranks are N evaluators), each on 1 thread. Prints designs per second and checks
 # that every run wrote the same sweep.csv. Skipped without mpirun or an MPI
 # build. Wall times on a shared machine: read them as orders of magnitude.
 set -u

@@ -4,10 +4,11 @@
  * Rank 0 hands out chunks of design indices on request (dynamic load
  * balancing: a rank asks for more when it sends back its records), stores
  * the records by index, journals them and calls the progress callback; the
- * other ranks evaluate their chunks with the settings' OpenMP threads. Rank
- * 0 only coordinates (it polls with short sleeps, so it does not take a
- * core from the workers on its node). Every record depends only on its
- * index, so the rows are the same for any number of ranks and chunks.
+ * other ranks evaluate their chunks with the settings' OpenMP threads.
+ * Between messages rank 0 evaluates designs too, one at a time (so that a
+ * request waits at most one design), and polls with short sleeps once
+ * nothing is left to hand out. Every record depends only on its index, so
+ * the rows are the same for any number of ranks and chunks.
  *
  * Messages (MPI_BYTE): worker -> 0, tag RESULT: uint64 count, count
  * indices, count records (the first message, count 0, is the request);
@@ -105,8 +106,16 @@ static cb_status master(sweep_ctx *c, cb_error *err)
         MPI_Status ms;
         MPI_Iprobe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &flag, &ms);
         if (!flag) {
-            struct timespec ts = {0, 200000}; /* 0.2 ms */
-            nanosleep(&ts, NULL);
+            if (st == CB_OK && pos < c->ntodo) {
+                /* nothing to answer: rank 0 evaluates one design itself, so
+                 * N ranks are N evaluators; a request waits at most one
+                 * design's time, a small share of a chunk's */
+                const size_t i = c->todo[pos++];
+                sweep_eval_many(c, &i, 1, NULL);
+            } else {
+                struct timespec ts = {0, 200000}; /* 0.2 ms */
+                nanosleep(&ts, NULL);
+            }
             continue;
         }
         int bytes = 0;

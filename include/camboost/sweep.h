@@ -133,8 +133,9 @@ const cb_evaluation *cb_sweep_evaluation(const cb_sweep_result *r, size_t i);
  * is read first and its designs are not evaluated again; one of another
  * study is refused (CB_ERR_INPUT "... was written by another study ...").
  * Under MPI (camboost built with CAMBOOST_MPI, MPI initialised, more than
- * one rank), rank 0 hands out chunks of design indices and gathers the
- * records (result->rank 0), the other ranks evaluate (result->rank > 0). */
+ * one rank), rank 0 hands out chunks of design indices, gathers the
+ * records and evaluates designs between messages (result->rank 0); the
+ * other ranks evaluate their chunks (result->rank > 0). */
 cb_status cb_sweep_run(const cb_sweep_settings *s, cb_sweep_result *result, cb_error *err);
 
 void cb_sweep_free(cb_sweep_result *r);
