@@ -79,14 +79,17 @@ grep -q '"resumed": 7' "$TMP/out" || { note "--resume did not take the 7 journal
 cmp -s "$TMP/t1/sweep.csv" "$TMP/r/sweep.csv" || { note "resumed sweep.csv differs from the full run"; ok=0; }
 done_case $ok
 
-# a real interruption: SIGKILL once a few designs are journalled (skipped
-# when the run ends first), then --resume
+# a real interruption: SIGKILL once a few designs are journalled, then
+# --resume. The study is long enough (48 designs at 0.25 deg, about half a
+# second on one core, minutes under valgrind) that a 10 ms poll always
+# finds it running; a run that still ends first is a failure, not a skip.
 ok=1
-sed 's/^step_deg = 4$/step_deg = 1/' "$TMP/s.ini" >"$TMP/fine.ini"
+sed -e 's/^step_deg = 4$/step_deg = 0.25/' "$TMP/s.ini" >"$TMP/fine.ini"
+printf 'machine.lobes = 4,6\n' >>"$TMP/fine.ini"
 "${CB_MEMCHECK[@]}" "$BIN" sweep -c "$TMP/fine.ini" -o "$TMP/k" --threads 1 --quiet --no-plots >/dev/null 2>&1 &
 pid=$!
 journalled=0
-for _ in $(seq 1 2000); do
+for _ in $(seq 1 6000); do
     [ -f "$TMP/k/sweep.journal" ] && journalled=$(wc -l <"$TMP/k/sweep.journal")
     [ "$journalled" -ge 4 ] && break
     kill -0 $pid 2>/dev/null || break
@@ -99,15 +102,14 @@ left=$(cat "$TMP/k/sweep.journal" 2>/dev/null | wc -l)
 if [ $killed -eq 1 ]; then
     run sweep -c "$TMP/fine.ini" -o "$TMP/k" --threads 2 --quiet --no-plots --resume --json
     [ "$rc" -eq 0 ] || { note "--resume after SIGKILL: exit $rc: $err"; ok=0; }
-    # the designs the journal holds at the kill are taken (a run killed after
-    # it finished and removed its journal leaves nothing to resume)
-    if [ -n "$left" ] && [ "$left" -ge 2 ]; then
-        grep -q '"resumed": 0,' "$TMP/out" && { note "--resume after SIGKILL resumed nothing"; ok=0; }
-    fi
+    # the designs the journal held at the kill are taken, not evaluated again
+    [ "$left" -ge 2 ] || { note "the killed run's journal holds $left lines (want >= 2: it was killed after 4)"; ok=0; }
+    grep -q '"resumed": 0,' "$TMP/out" && { note "--resume after SIGKILL resumed nothing"; ok=0; }
     run sweep -c "$TMP/fine.ini" -o "$TMP/k2" --threads 2 --quiet --no-plots
     cmp -s "$TMP/k/sweep.csv" "$TMP/k2/sweep.csv" || { note "sweep.csv after kill + resume differs from a full run"; ok=0; }
 else
-    echo "test_sweep: the run ended before it could be killed; the kill case is skipped"
+    note "the 48-design sweep ended before the kill (journal: $journalled lines): nothing was interrupted"
+    ok=0
 fi
 done_case $ok
 
