@@ -87,24 +87,51 @@ static void weights_are_shares(void **state)
     evaluate_ok(d, &duty, b);
     assert_memory_equal(a, b, sizeof *a);
 
-    /* add a point the feed cannot drive (p1 just above p3, small flow), with
-     * the weight of all the others: it runs at efficiency 0, so the duty
+    /* the duty efficiency is the weighted mean of the points' eq. 14
+     * efficiencies, each solved on its own here */
+    cb_model *m = NULL;
+    cb_error err = CB_ERROR_INIT;
+    if (cb_model_create(d, CB_DEG, &m, &err) != CB_OK)
+        fail_msg("model: %s", err.message);
+    double sum = 0.0, wsum = 0.0, lo = INFINITY, hi = -INFINITY;
+    for (int i = 0; i < duty.n; i++) {
+        cb_conditions c;
+        cb_conditions_default(&c);
+        c.p1 = duty.point[i].p1;
+        c.q1 = duty.point[i].q1;
+        c.p3 = duty.point[i].p3;
+        c.temp = duty.point[i].temp;
+        cb_point pt;
+        if (cb_point_solve(m, &c, &pt, NULL, &err) != CB_OK)
+            fail_msg("point %d: %s", i, err.message);
+        assert_int_equal(pt.status, CB_POINT_OK);
+        sum += duty.point[i].weight * pt.efficiency;
+        wsum += duty.point[i].weight;
+        lo = fmin(lo, pt.efficiency);
+        hi = fmax(hi, pt.efficiency);
+    }
+    cb_model_free(m);
+    if (!(fabs(a->efficiency - sum / wsum) <= 1e-9 * a->efficiency))
+        fail_msg("duty efficiency %.12g, weighted mean of the points solved alone %.12g",
+                 a->efficiency, sum / wsum);
+    assert_true(a->efficiency > lo && a->efficiency < hi);
+
+    /* add a point the feed cannot drive (200 bar, 0.01 L/min: the ring
+     * leakage at 200 bar is several times that flow), with the weight of
+     * all the others: it delivers nothing (efficiency 0), so the duty
      * efficiency halves */
     cb_duty more = duty;
     cb_duty_point *p = &more.point[more.n++];
     *p = duty.point[0];
     snprintf(p->name, sizeof p->name, "idle");
-    p->p1 = p->p3 + 1.0 * CB_BAR;
-    p->q1 = 0.05 * CB_LPM;
+    p->p1 = 200.0 * CB_BAR;
+    p->q1 = 0.01 * CB_LPM;
     p->weight = 1.0;
     evaluate_ok(d, &more, b);
     assert_int_equal(b->points, 4);
-    if (b->count[CB_REGION_INOPERABLE] + b->count[CB_REGION_NOT_CONVERGED] == 1) {
-        assert_true(fabs(b->efficiency - a->efficiency / 2.0) <= 1e-12);
-        assert_true(b->efficiency_min == 0.0);
-    } else { /* it runs: then its efficiency is below the others' */
-        assert_true(b->efficiency < a->efficiency);
-    }
+    assert_int_equal(b->count[CB_REGION_INOPERABLE], 1);
+    assert_true(fabs(b->efficiency - a->efficiency / 2.0) <= 1e-12);
+    assert_true(b->efficiency_min == 0.0);
     free(a);
     free(b);
     free(d);

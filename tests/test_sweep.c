@@ -107,14 +107,17 @@ static void sobol_follows_gsl_and_covers_the_box(void **state)
     for (int i = 0; i < n; i++) {
         double u[2];
         gsl_qrng_get(q, u);
+        double t[2];
         for (int k = 0; k < 2; k++) {
             const cb_param_range *r = &s->range[k];
-            const double t = (v[i * 2 + k] - r->lo) / (r->hi - r->lo);
-            if (fabs(t - u[k]) > 1e-12)
-                fail_msg("design %d key %d: unit coordinate %.15g, GSL %.15g", i, k, t, u[k]);
+            t[k] = (v[i * 2 + k] - r->lo) / (r->hi - r->lo);
+            if (fabs(t[k] - u[k]) > 1e-12)
+                fail_msg("design %d key %d: unit coordinate %.15g, GSL %.15g", i, k, t[k], u[k]);
         }
+        /* the net property of the designs themselves (their stroke and
+         * head diameter in their ranges), not of GSL's numbers */
         if (i < 15)
-            cell[(int)(u[0] * 4)][(int)(u[1] * 4)]++;
+            cell[(int)(t[0] * 4)][(int)(t[1] * 4)]++;
     }
     gsl_qrng_free(q);
     /* GSL's sequence starts after the origin (0, 0): with it, the first 16
