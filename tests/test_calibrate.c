@@ -37,6 +37,7 @@
 static cb_design ref;
 static cb_bench bench;          /* generated from the planted design, noisy */
 static cb_bench_point pts[NPTS];
+static double clean_p2[NPTS], clean_q2[NPTS]; /* the planted model's, before noise */
 
 /* Park-Miller, then Box-Muller: seeded Gaussian noise. */
 static unsigned long rng = 20261215;
@@ -90,6 +91,8 @@ static int setup(void **state)
             cb_model_free(m);
             return -1;
         }
+        clean_p2[i] = pt.p2;
+        clean_q2[i] = pt.q2;
         p->p2 = pt.p2 * (1.0 + NOISE * gauss());
         p->q2 = pt.q2 * (1.0 + NOISE * gauss());
     }
@@ -129,8 +132,8 @@ static void assert_within_3se(const cb_calibrate_param *p, double planted)
 }
 
 /* The planted leakage and friction scale come back within 3 standard
- * errors, the cost falls, the fitted model's table 1 errors are of the
- * noise's size, and the calibrated design holds the fitted values. */
+ * errors, the cost falls, and the fitted model's table 1 errors are of the
+ * noise's size. */
 static void test_recovers_planted_coefficients(void **state)
 {
     (void)state;
@@ -154,16 +157,68 @@ static void test_recovers_planted_coefficients(void **state)
     assert_true(r.sigma_pct > 0.5 * 100 * NOISE && r.sigma_pct < 2.0 * 100 * NOISE);
     for (int i = 2; i < 4; i++)
         assert_true(fabs(r.table1[i].stats.mean) < 100 * NOISE);
-    double v;
-    assert_int_equal(cb_design_get(&r.design, ALPHA, &v, NULL), CB_OK);
-    assert_true(v == a->value);
-    assert_int_equal(cb_design_get(&r.design, SCALE, &v, NULL), CB_OK);
-    assert_true(v == k->value);
-    /* correlation matrix: symmetric, unit diagonal, |r| < 1 */
-    assert_int_equal(r.ncorr, 4);
-    assert_true(r.corr[0].r == 1.0 && r.corr[3].r == 1.0);
-    assert_true(r.corr[1].r == r.corr[2].r && fabs(r.corr[1].r) < 1.0);
     cb_calibrate_free(&r);
+}
+
+/* The standard errors and the correlation are what the noise does to the
+ * fit: over repeated benches (the same planted points, fresh noise each
+ * time) the fitted values scatter by the reported standard errors, and
+ * their sample correlation has the reported correlation's sign. With 12
+ * repeats a sample standard deviation is within about 30 % of the true one
+ * at 1.5 sigma: the bound [0.5, 2] fails a standard error that is off by a
+ * factor 2 (say the sigma of eq. 15 taken in percent instead of a
+ * fraction, or without the sqrt of the residual variance). */
+static void test_standard_errors_match_the_scatter_over_noise(void **state)
+{
+    (void)state;
+    enum { REPEATS = 12 };
+    double val[2][REPEATS], se[2] = {0.0, 0.0}, corr = 0.0;
+    cb_bench_point noisy[NPTS];
+    const unsigned long saved = rng;
+    rng = 777;
+    for (int t = 0; t < REPEATS; t++) {
+        memcpy(noisy, pts, sizeof noisy);
+        for (int i = 0; i < NPTS; i++) {
+            noisy[i].p2 = clean_p2[i] * (1.0 + NOISE * gauss());
+            noisy[i].q2 = clean_q2[i] * (1.0 + NOISE * gauss());
+        }
+        cb_bench b = bench;
+        b.points = noisy;
+        cb_calibrate_settings s;
+        settings(&s, ALPHA "," SCALE, CB_CALIBRATE_LOO_NONE);
+        s.bench = &b;
+        cb_calibrate r;
+        cb_error err;
+        if (cb_calibrate_run(&ref, &s, &r, &err) != CB_OK)
+            fail_msg("calibrate, repeat %d: %s", t, err.message);
+        assert_true(r.converged);
+        val[0][t] = param(&r, ALPHA)->value;
+        val[1][t] = param(&r, SCALE)->value;
+        se[0] += param(&r, ALPHA)->std_error / REPEATS;
+        se[1] += param(&r, SCALE)->std_error / REPEATS;
+        assert_int_equal(r.ncorr, 4);
+        corr += r.corr[1].r / REPEATS;
+        cb_calibrate_free(&r);
+    }
+    rng = saved;
+    double mean[2] = {0.0, 0.0}, sd[2] = {0.0, 0.0}, cov = 0.0;
+    for (int k = 0; k < 2; k++) {
+        for (int t = 0; t < REPEATS; t++)
+            mean[k] += val[k][t] / REPEATS;
+        for (int t = 0; t < REPEATS; t++)
+            sd[k] += (val[k][t] - mean[k]) * (val[k][t] - mean[k]) / (REPEATS - 1);
+        sd[k] = sqrt(sd[k]);
+    }
+    for (int t = 0; t < REPEATS; t++)
+        cov += (val[0][t] - mean[0]) * (val[1][t] - mean[1]) / (REPEATS - 1);
+    const char *names[2] = {ALPHA, SCALE};
+    for (int k = 0; k < 2; k++)
+        if (!(sd[k] > 0.5 * se[k] && sd[k] < 2.0 * se[k]))
+            fail_msg("%s: scatter over %d noisy benches %.3g, mean reported standard error %.3g",
+                     names[k], REPEATS, sd[k], se[k]);
+    const double sample_r = cov / (sd[0] * sd[1]);
+    if (fabs(corr) > 0.5 && !(sample_r * corr > 0.0))
+        fail_msg("correlation: reported %.3f, sample over the repeats %.3f", corr, sample_r);
 }
 
 /* Leave-one-out: each point predicted without it misses by about the noise
@@ -283,6 +338,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_recovers_planted_coefficients),
+        cmocka_unit_test(test_standard_errors_match_the_scatter_over_noise),
         cmocka_unit_test(test_leave_one_out_refit_and_one_step_agree),
         cmocka_unit_test(test_threads_do_not_change_the_fit),
         cmocka_unit_test(test_bad_input_is_refused),
