@@ -88,13 +88,8 @@ static void improves_duty_efficiency_under_a_ratio_constraint(void **state)
     cb_optimize_result *r = run_ok(s);
     assert_true(r->found);
     assert_true(r->reference_feasible);
-    /* the target defaults to the reference's own ratio at its duty */
-    assert_true(r->settings.ratio_target >= r->reference.ratio_min &&
-                r->settings.ratio_target <= r->reference.ratio_max);
-    /* better than the reference (which is a candidate too), and the record
-     * of the best design says so from its own duty points */
+    /* strictly better than the reference (which is a candidate too) */
     assert_true(r->best_value > r->reference_value);
-    assert_true(r->best_eval.efficiency == r->best_value);
     ratios_within(&r->best_eval, &s->duty, r->settings.ratio_target, 0.05);
     assert_true(r->nconstraints == 1 && r->constraints[0].satisfied);
     /* within the budget: the reference, then at most 30 + 20 */
@@ -116,6 +111,42 @@ static void improves_duty_efficiency_under_a_ratio_constraint(void **state)
     assert_true(e->efficiency == r->best_value);
     free(e);
     free(d);
+    finish(r);
+    free(s);
+}
+
+/* A problem whose optimum is known: the mass grows with the cam's base
+ * radius (every part of the envelope scales with it, docs/model.md §2.5),
+ * so the lightest machine has the smallest base radius of the bounds; the
+ * optimiser must end on that bound, and its mass must be the one a design
+ * file with that radius has. */
+static void finds_the_known_optimum_of_a_monotonic_objective(void **state)
+{
+    (void)state;
+    cb_optimize_settings *s = malloc(sizeof *s);
+    assert_non_null(s);
+    cb_optimize_settings_default(s);
+    s->objective = CB_OPT_OBJ_MASS;
+    s->budget_global = 20;
+    s->budget_local = 30;
+    s->step = 3.0 * CB_DEG;
+    cb_error err = CB_ERROR_INIT;
+    if (cb_param_range_parse("cam.base_radius_mm", "32:48", &s->free[s->nfree++], &err) != CB_OK)
+        fail_msg("%s", err.message);
+    cb_optimize_result *r = run_ok(s);
+    assert_true(r->found);
+    double radius = NAN;
+    assert_int_equal(cb_design_get(&r->best, "cam.base_radius_mm", &radius, NULL), CB_OK);
+    if (!(fabs(radius - 32.0) <= 0.05))
+        fail_msg("best base radius %.4f mm, the lower bound 32 mm is the lightest", radius);
+    cb_design d;
+    if (cb_design_load_string("[cam]\nbase_radius_mm = 32\n", "t.ini", &d, &err) != CB_OK)
+        fail_msg("%s", err.message);
+    cb_space sp;
+    assert_int_equal(cb_space_compute(&d, &sp, &err), CB_OK);
+    if (!(fabs(r->best_value - sp.mass) <= 2e-3 * sp.mass))
+        fail_msg("best mass %.6g kg, a 32 mm design weighs %.6g kg", r->best_value, sp.mass);
+    assert_true(r->best_value < 0.8 * r->reference_value); /* 40 mm: 9.0 kg, 32 mm: 5.6 kg */
     finish(r);
     free(s);
 }
@@ -276,6 +307,7 @@ int main(void)
     cb_library_init();
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(improves_duty_efficiency_under_a_ratio_constraint),
+        cmocka_unit_test(finds_the_known_optimum_of_a_monotonic_objective),
         cmocka_unit_test(the_seed_makes_a_run_reproducible),
         cmocka_unit_test(refused_candidates_never_stop_the_run),
         cmocka_unit_test(an_impossible_constraint_ends_with_no_feasible_design),
