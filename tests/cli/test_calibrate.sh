@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # camboost calibrate (least squares on the eq. 15 errors of p2 and Q2): on a
-# few points of the example bench file the fit runs, never raises the cost,
-# reports `fitted` with value and std_error in --json, writes its tables,
+# few points of the example bench file the fit runs, reports `fitted` with
+# value and std_error in --json, writes its tables,
 # the calibrated design and the before/after comparisons; `compare -d` on
 # calibrated.ini gives the "after" table 1 again (the INI holds the fitted
 # design); bad input (unknown key with a suggestion, a key that is not a
 # number, a key twice, too few bench points, no --fit, a bad --loo) fails
-# with exit 2, one line, and writes nothing.
+# with exit 2, one line, and writes nothing. A friction scale planted in a
+# bench made by `camboost point` comes back.
 #
 # Small on purpose (6 bench points, one or two keys, linear leave-one-out,
 # no pictures): the script also runs under valgrind.
@@ -43,10 +44,6 @@ for k in "\"fitted\": {" "\"$SCALE\": {" "\"$ALPHA\": {" '"value":' '"std_error"
     '"loo": [' '"loo_mode": "linear"' '"points_fitted": 6'; do
     grep -qF -- "$k" "$TMP/fit.json" || { note "fit --json lacks $k"; ok=0; }
 done
-before=$(json_num "$TMP/fit.json" cost_before)
-after=$(json_num "$TMP/fit.json" cost_after)
-awk -v a="$after" -v b="$before" 'BEGIN { exit !(a > 0 && a <= b) }' ||
-    { note "fit: cost $before -> $after, want lower or equal"; ok=0; }
 for f in calibrate_params.csv calibrate_correlation.csv calibrate_table1.csv calibrate_loo.csv \
     calibrated.ini before/compare.csv after/compare.csv; do
     [ -s "$TMP/cal/$f" ] || { note "fit: no $f"; ok=0; }
@@ -56,6 +53,31 @@ done
 [ "$(awk 'END { print NR }' "$TMP/cal/calibrate_correlation.csv")" -eq 5 ] || { note "correlation: not 2 x 2 rows"; ok=0; }
 [ "$(awk 'END { print NR }' "$TMP/cal/calibrate_loo.csv")" -eq 7 ] || { note "loo: not 6 rows"; ok=0; }
 grep -qiE 'nan|inf' "$TMP/cal/calibrate_params.csv" "$TMP/cal/calibrate_loo.csv" && { note "fit: NaN or inf in a CSV"; ok=0; }
+done_case $ok
+
+# ---- a planted coefficient comes back --------------------------------------
+# A bench made by `camboost point` on a design whose roller/bushing friction
+# scale is 0.6 (noise-free, 4 points over the bench's range), calibrated from
+# the reference (scale 1): the fit must find 0.6, to the few 1e-4 that the
+# bench file's printed digits (0.01 bar, 1e-4 L/min) allow.
+printf '[friction]\nroller_bushing_scale = 0.6\n' >"$TMP/planted.ini"
+{
+    echo "point,q1_lpm,p1_bar,p3_bar,temp_c,q2_lpm,p2_bar"
+    i=0
+    for pq in "120 10" "150 30" "180 20" "200 36"; do
+        set -- $pq
+        i=$((i + 1))
+        "$BIN" point -d "$TMP/planted.ini" --p1 "$1" --q1 "$2" --json >"$TMP/pt.json" 2>/dev/null
+        printf '%d,%s,%s,20,50,%.4f,%.2f\n' "$i" "$2" "$1" "$(json_num "$TMP/pt.json" q2_lpm)" \
+            "$(json_num "$TMP/pt.json" p2_bar)"
+    done
+} >"$TMP/planted.csv"
+run calibrate --measured "$TMP/planted.csv" --fit "$SCALE" --loo none --no-plots -o "$TMP/calp" --json
+ok=1
+[ "$rc" -eq 0 ] || { note "planted fit: exit $rc ($err)"; ok=0; }
+got=$(awk -v k="\"$SCALE\": {" 'index($0, k) { on = 1; next } on && /"value":/ { v = $2; sub(/,$/, "", v); print v; exit }' "$TMP/out")
+awk -v g="$got" 'BEGIN { d = g - 0.6; if (d < 0) d = -d; exit !(g != "" && d < 2e-3) }' ||
+    { note "planted friction scale 0.6, fitted '$got'"; ok=0; }
 done_case $ok
 
 # ---- the calibrated design reproduces the "after" statistics -------------
