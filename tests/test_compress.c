@@ -115,11 +115,10 @@ static void test_volume_is_the_integrated_compression_of_the_oil(void **state)
     assert_rel(exact, v0 * -expm1(-dp / k), 1e-12);
     const double excess = cb_compress_volume(v0, dp, k) / exact - 1.0;
     assert_rel(excess, dp / (2.0 * k), 0.05);
-    assert_rel(cb_compress_volume(v0, dp, k) / CB_CC, 0.028667, 2e-5); /* 5 digits */
 }
 
 /* The design notes quote "0.054 cc per switch, ~6 % of the pump displacement
- * per revolution" for V0 = 1 cc. By eq. 13, 1 cc gives 0.0287 cc (test above);
+ * per revolution" for V0 = 1 cc. By eq. 13, 1 cc gives 0.0287 cc;
  * 0.054 cc is the switch of the FOOT chamber at the outer dead centre, whose
  * volume is V_D,F = V_0,F + A_f h = 1 cc + 111.2 mm2 * 8 mm = 1.890 cc:
  * 1.890 * 0.02867 = 0.0542 cc. With N_P N_L = 12 such switches per

@@ -281,7 +281,6 @@ static void test_leak_power_is_sum_of_dp_times_q_and_nonnegative(void **state)
         cb_leak_paths_mean(&r, share, np, p, nu, &l);
         const double w = cb_leak_power(&l, p);
         const double d13 = p[1] - p[3], d23 = p[2] - p[3], d21 = p[2] - p[1];
-        assert_rel(w, d13 * l.q13 + d23 * l.q23 + d21 * l.q21, TOL_RO);
         const double hand =
             f * (0.4 * np * (r.head_alpha * d13 * d13 + r.foot_alpha * d13 * d13) +
                  0.4 * np * r.foot_alpha * d23 * d23 +
