@@ -639,6 +639,14 @@ static void test_sweep_groups(void **state)
         }
     }
     assert_int_equal(infeasible, 2);
+    /* the mean efficiency over the designs that have one, for the effects */
+    double eta_sum = 0.0;
+    int eta_n = 0;
+    for (size_t i = 0; i < 4; i++)
+        if (valid[i] == 1.0) {
+            eta_sum += eta[i];
+            eta_n++;
+        }
     free(head);
     free(eta);
     free(valid);
@@ -647,6 +655,41 @@ static void test_sweep_groups(void **state)
     H5Gclose(g);
     hid_t gs = H5Gopen2(f, "sensitivity", H5P_DEFAULT), gf = H5Gopen2(f, "effects", H5P_DEFAULT);
     assert_true(gs >= 0 && gf >= 0);
+    /* the main effects read back: for each key, the bins' means weighted by
+     * their design counts are the mean over all the designs (the law of
+     * total expectation), which the evaluation group gave above */
+    size_t ne;
+    double *mean = read_doubles(gf, "mean", &ne, NULL, NULL);
+    double *designs = read_doubles(gf, "designs", &ne, NULL, NULL);
+    char **key = read_texts(gf, "key", ne), **metric = read_texts(gf, "metric", ne);
+    assert_true(ne > 0 && eta_n > 0);
+    for (int k = 0; k < s.nkeys; k++) {
+        double wsum = 0.0, nsum = 0.0;
+        for (size_t i = 0; i < ne; i++)
+            if (strcmp(key[i], s.range[k].name) == 0 && strcmp(metric[i], "efficiency") == 0 &&
+                designs[i] > 0.0) {
+                wsum += designs[i] * mean[i];
+                nsum += designs[i];
+            }
+        assert_true(nsum == (double)eta_n);
+        if (!(fabs(wsum / nsum - eta_sum / eta_n) <= 1e-9))
+            fail_msg("effects of %s: weighted bin mean %.12g, mean over the designs %.12g",
+                     s.range[k].name, wsum / nsum, eta_sum / eta_n);
+    }
+    free_texts(key, ne);
+    free_texts(metric, ne);
+    free(mean);
+    free(designs);
+    /* first-order indices are variance shares: within [0, 1] */
+    size_t ns;
+    double *index = read_doubles(gs, "first_order_index", &ns, NULL, NULL);
+    double *index_valid = read_doubles(gs, "first_order_index_valid", &ns, NULL, NULL);
+    assert_true(ns > 0);
+    for (size_t i = 0; i < ns; i++)
+        if (index_valid[i] == 1.0)
+            assert_true(index[i] >= 0.0 && index[i] <= 1.0 + 1e-12);
+    free(index);
+    free(index_valid);
     H5Gclose(gs);
     H5Gclose(gf);
     assert_all_finite(f);
