@@ -168,19 +168,39 @@ static void ripple_stats_of_a_known_sequence(void **state)
     assert_near(s.rise_pct, 200.0 / 6.0, 1e-13, "rise");
 }
 
-/* The line compliance: C = V / beta, dp = Q / (2 pi f C). 0.5 L of oil at
- * 1.8 GPa is 2.78e-13 m3/Pa; 0.35 L/min at 113 Hz then gives 0.295 bar
- * (hand value Q/(2 pi f V/beta) = 5.833e-6 / (710.0 * 2.778e-13)). */
+/* The line compliance: a closed volume V of oil of modulus beta takes a
+ * flow Q(t) into its pressure as dp/dt = Q / C with C = V / beta. A
+ * harmonic flow Q sin(2 pi f t) integrated over one period here, step by
+ * step, swings the pressure by the amplitude the pulsation formula gives;
+ * doubling the volume halves it, doubling the frequency halves it. */
+static double integrated_amplitude(double q, double f, double v, double beta)
+{
+    const int n = 20000;
+    const double dt = 1.0 / (f * n);
+    double p = 0.0, lo = 0.0, hi = 0.0, prev = 0.0;
+    for (int k = 1; k <= n; k++) {
+        const double now = q * sin(2.0 * M_PI * f * k * dt);
+        p += 0.5 * (prev + now) * dt * beta / v; /* dp = dV beta / V */
+        prev = now;
+        lo = fmin(lo, p);
+        hi = fmax(hi, p);
+    }
+    return 0.5 * (hi - lo);
+}
+
 static void pulsation_into_a_line_compliance(void **state)
 {
     (void)state;
-    const double c = cb_line_capacitance(0.5e-3, 1.8e9);
-    assert_near(c, 0.5e-3 / 1.8e9, 2 * EPS * c, "C = V/beta");
-    const double q = 0.35 * CB_LPM, f = 113.0;
-    const double dp = cb_pulsation_amplitude(q, f, c);
-    assert_near(dp, q / (2.0 * M_PI * f * c), 4 * EPS * dp, "dp = Q/(2 pi f C)");
-    assert_near(dp / CB_BAR, 0.2957, 0.0005, "hand value");
-    assert_true(cb_pulsation_amplitude(q, 0.0, c) == 0.0);
+    const double v = 0.5e-3, beta = 1.8e9, q = 0.35 * CB_LPM, f = 113.0;
+    const double dp = cb_pulsation_amplitude(q, f, cb_line_capacitance(v, beta));
+    assert_near(dp, integrated_amplitude(q, f, v, beta), 1e-6 * dp, "integrated swing");
+    assert_near(cb_pulsation_amplitude(q, f, cb_line_capacitance(2.0 * v, beta)), 0.5 * dp,
+                1e-12 * dp, "twice the volume");
+    assert_near(cb_pulsation_amplitude(q, 2.0 * f, cb_line_capacitance(v, beta)), 0.5 * dp,
+                1e-12 * dp, "twice the frequency");
+    /* a few tenths of a bar: 0.35 L/min at 113 Hz into half a litre */
+    assert_true(dp > 0.2 * CB_BAR && dp < 0.4 * CB_BAR);
+    assert_true(cb_pulsation_amplitude(q, 0.0, cb_line_capacitance(v, beta)) == 0.0);
     assert_true(cb_pulsation_amplitude(q, f, 0.0) == 0.0);
 }
 
