@@ -157,32 +157,11 @@ const cb_field_table cb_calibrate_fields = {
 
 /* ---- files ---------------------------------------------------------------- */
 
-/* A sub-study's report into rep, its names prefixed with "sub/". */
-static void merge_report(cb_write_report *rep, const char *sub, const cb_write_report *s)
-{
-    for (size_t i = 0; i < s->nfiles; i++) {
-        char name[64];
-        snprintf(name, sizeof name, "%s/%.50s", sub, s->files[i]);
-        cb_write_report_add(rep, name);
-    }
-    if (!s->images)
-        rep->images = 0;
-    if (s->warning[0] && !rep->warning[0])
-        snprintf(rep->warning, sizeof rep->warning, "%s", s->warning);
-}
-
 cb_status cb_calibrate_write(const cb_calibrate *r, const char *dir, const cb_write_options *o,
                              cb_write_report *rep, cb_error *err)
 {
-    cb_write_options def;
-    if (!o) {
-        cb_write_options_default(&def);
-        o = &def;
-    }
-    cb_write_report local;
-    if (!rep)
-        rep = &local;
-    memset(rep, 0, sizeof *rep);
+    cb_write_frame w;
+    cb_write_begin(&w, &o, &rep);
     rep->images = o->plots;
     cb_status st = cb_mkdir(dir, err);
     if (st == CB_OK)
@@ -207,8 +186,11 @@ cb_status cb_calibrate_write(const cb_calibrate *r, const char *dir, const cb_wr
         if ((st = cb_path_join(path, sizeof path, dir, sub, err)) != CB_OK)
             break;
         st = cb_compare_write(k ? &r->after : &r->before, path, o, &srep, err);
-        if (st == CB_OK)
-            merge_report(rep, sub, &srep);
+        if (st == CB_OK) {
+            cb_write_report_add_sub(rep, sub, &srep, 1);
+            if (!srep.images)
+                rep->images = 0;
+        }
     }
     return st;
 }

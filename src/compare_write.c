@@ -242,15 +242,8 @@ static int render(const char *dir, int flow, const cb_compare *r, char *why, siz
 cb_status cb_compare_write(const cb_compare *r, const char *dir, const cb_write_options *o,
                            cb_write_report *rep, cb_error *err)
 {
-    cb_write_options def;
-    if (!o) {
-        cb_write_options_default(&def);
-        o = &def;
-    }
-    cb_write_report local;
-    if (!rep)
-        rep = &local;
-    memset(rep, 0, sizeof *rep);
+    cb_write_frame w;
+    cb_write_begin(&w, &o, &rep);
     cb_status st = cb_mkdir(dir, err);
     if (st != CB_OK)
         return st;

@@ -354,16 +354,6 @@ static int picture(const char *dir, const char *name, const char *title, const c
     return plot_render(dir, name, 900, 700, body, why, why_len);
 }
 
-/* a design's own map files: listed as its directory */
-static void add_sub(cb_write_report *rep, const char *sub, const cb_write_report *r)
-{
-    char name[64];
-    snprintf(name, sizeof name, "%s/ (%zu files)", sub, r->nfiles);
-    cb_write_report_add(rep, name);
-    if (r->warning[0] && !rep->warning[0])
-        snprintf(rep->warning, sizeof rep->warning, "%s", r->warning);
-}
-
 static cb_status write_maps(const cb_diff *d, const char *dir, const cb_write_options *o,
                             cb_write_report *rep, cb_error *err)
 {
@@ -379,7 +369,7 @@ static cb_status write_maps(const cb_diff *d, const char *dir, const cb_write_op
         if ((st = cb_path_join(path, sizeof path, dir, sub[k], err)) != CB_OK ||
             (st = cb_map_write(&d->map[k], d->model[k], path, o, &r, err)) != CB_OK)
             return st;
-        add_sub(rep, sub[k], &r);
+        cb_write_report_add_sub(rep, sub[k], &r, 0); /* a design's own map files */
     }
     if (!o->plots || d->map[0].n_p1 < 2 || d->map[0].n_q1 < 2)
         return CB_OK;
@@ -412,27 +402,15 @@ static cb_status write_maps(const cb_diff *d, const char *dir, const cb_write_op
         {"diff_pressure_ratio_a", "Pressure ratio of A (scale shared with B)", "p_2/p_1", 6, rlo, rhi, 0},
         {"diff_pressure_ratio_b", "Pressure ratio of B (scale shared with A)", "p_2/p_1", 7, rlo, rhi, 0},
     };
-    int images = 1;
+    rep->images = 1;
     for (int k = 0; k < 5; k++) {
-        char why[256] = "", name[64];
+        char why[256] = "";
         const int r = picture(dir, pics[k].name, pics[k].title, pics[k].label, pics[k].col,
                               pics[k].lo, pics[k].hi, pics[k].div, why, sizeof why);
         if (r == 1)
             return cb_error_set(err, CB_ERR_FILE, "%s/%s.gp: cannot write", dir, pics[k].name);
-        snprintf(name, sizeof name, "%s.gp", pics[k].name);
-        cb_write_report_add(rep, name);
-        if (r == 0) {
-            snprintf(name, sizeof name, "%s.png", pics[k].name);
-            cb_write_report_add(rep, name);
-            snprintf(name, sizeof name, "%s.svg", pics[k].name);
-            cb_write_report_add(rep, name);
-        } else {
-            images = 0;
-            if (!rep->warning[0])
-                snprintf(rep->warning, sizeof rep->warning, "%s", why);
-        }
+        plot_report(rep, pics[k].name, r, why);
     }
-    rep->images = images;
     return CB_OK;
 }
 
@@ -441,15 +419,8 @@ cb_status cb_diff_write(const cb_diff *d, const char *dir, const cb_write_option
 {
     if (!d || !dir)
         return cb_error_set(err, CB_ERR_INPUT, "cb_diff_write: NULL argument");
-    cb_write_options def;
-    if (!o) {
-        cb_write_options_default(&def);
-        o = &def;
-    }
-    cb_write_report local;
-    if (!rep)
-        rep = &local;
-    memset(rep, 0, sizeof *rep);
+    cb_write_frame w;
+    cb_write_begin(&w, &o, &rep);
     cb_status st = cb_mkdir(dir, err);
     if (st == CB_OK)
         st = cb_table_file_write(dir, "params.csv", &cb_diff_param_fields, d->params, d->nparams,

@@ -832,11 +832,11 @@ static cb_status check_finite(const cb_map *map, cb_error *err)
 static cb_status write_pictures(const cb_map *map, const cb_model *m, const char *dir,
                                 const cb_write_options *o, cb_write_report *rep, cb_error *err)
 {
-    char name[CB_NAME_MAX * 2 + 8], conds[256], why[512], file[80];
+    char name[CB_NAME_MAX * 2 + 8], conds[256], why[512];
     gp_text(name, sizeof name, cb_model_design(m)->name);
     snprintf(conds, sizeof conds, "design %s, %g °C, p_3 = %g bar", name, map_temp_c(map),
              map_p3_bar(map));
-    int rendered = 0;
+    rep->images = 1;
     for (int k = 0; k < NPICTURES; k++) {
         char *body = NULL;
         if (picture_body(k, map, conds, o, &body) != 0)
@@ -846,23 +846,13 @@ static cb_status write_pictures(const cb_map *map, const cb_model *m, const char
         free(body);
         if (rc == 1) /* the script could not be written */
             return cb_error_set(err, CB_ERR_FILE, "map: %s", why);
-        snprintf(file, sizeof file, "%s.gp", picture[k]);
-        cb_write_report_add(rep, file);
-        if (rc == 0) {
-            rendered++;
-            const char *ext[2] = {"png", "svg"};
-            for (int e = 0; e < 2; e++) {
-                snprintf(file, sizeof file, "%s.%s", picture[k], ext[e]);
-                cb_write_report_add(rep, file);
-            }
-        } else if (!rep->warning[0]) {
-            snprintf(rep->warning, sizeof rep->warning, "%s", why);
-        }
+        plot_report(rep, picture[k], rc, why);
     }
     cb_status st = cb_map_losses_plot(map, dir, conds, rep, err);
     if (st != CB_OK)
         return st;
-    rep->images = rendered == NPICTURES && !rep->warning[0];
+    if (rep->warning[0]) /* the losses picture was not rendered */
+        rep->images = 0;
     return CB_OK;
 }
 
@@ -898,19 +888,12 @@ static cb_status write_hdf5(const cb_map *map, const cb_model *m, const char *di
 cb_status cb_map_write(const cb_map *map, const cb_model *m, const char *dir,
                        const cb_write_options *o, cb_write_report *rep, cb_error *err)
 {
-    cb_write_report local;
-    if (!rep)
-        rep = &local;
-    memset(rep, 0, sizeof *rep);
+    cb_write_frame w;
+    cb_write_begin(&w, &o, &rep);
     if (!map || !map->points || !map->p1 || !map->q1 || map->n_p1 < 1 || map->n_q1 < 1)
         return cb_error_set(err, CB_ERR_INPUT, "map write: no map (run cb_map_run first)");
     if (!m || !dir || !dir[0])
         return cb_error_set(err, CB_ERR_INPUT, "map write: no model or output directory");
-    cb_write_options defaults;
-    if (!o) {
-        cb_write_options_default(&defaults);
-        o = &defaults;
-    }
     const cb_plot_range *ranges[3] = {&o->map_efficiency, &o->map_pressure_ratio, &o->map_q2};
     static const char *const range_name[3] = {"write.map_efficiency", "write.map_pressure_ratio",
                                               "write.map_q2"};

@@ -418,15 +418,6 @@ static cb_status write_pareto(const cb_optimize_result *r, const char *dir,
     return plot_render_report(dir, "pareto", 900, 600, body, "Pareto picture", rep, err);
 }
 
-static void add_sub(cb_write_report *rep, const char *sub, const cb_write_report *r)
-{
-    char name[64];
-    snprintf(name, sizeof name, "%s/ (%zu files)", sub, r->nfiles);
-    cb_write_report_add(rep, name);
-    if (r->warning[0] && !rep->warning[0])
-        snprintf(rep->warning, sizeof rep->warning, "%s", r->warning);
-}
-
 /* compare/: the reference and the best design side by side (camboost diff:
  * the parameters that differ, key numbers, both maps on one colour scale). */
 static cb_status write_compare(const cb_optimize_result *r, const char *dir,
@@ -459,7 +450,7 @@ static cb_status write_compare(const cb_optimize_result *r, const char *dir,
         st = cb_diff_write(&d, path, o, &sub, err);
     cb_diff_free(&d);
     if (st == CB_OK)
-        add_sub(rep, "compare", &sub);
+        cb_write_report_add_sub(rep, "compare", &sub, 0);
     if (st == CB_OK && !sub.images && o->plots)
         rep->images = 0;
     return st;
@@ -470,15 +461,8 @@ cb_status cb_optimize_write(const cb_optimize_result *r, const char *dir,
 {
     if (!r || !dir)
         return cb_error_set(err, CB_ERR_INPUT, "cb_optimize_write: NULL argument");
-    cb_write_options def;
-    if (!o) {
-        cb_write_options_default(&def);
-        o = &def;
-    }
-    cb_write_report local;
-    if (!rep)
-        rep = &local;
-    memset(rep, 0, sizeof *rep);
+    cb_write_frame w;
+    cb_write_begin(&w, &o, &rep);
     rep->images = o->plots;
     const cb_optimize_settings *s = &r->settings;
     cb_status st = cb_mkdir(dir, err);

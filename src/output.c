@@ -7,6 +7,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <signal.h>
+#include <stdarg.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
@@ -890,6 +891,42 @@ void cb_write_report_add(cb_write_report *r, const char *name)
 {
     if (r && r->nfiles < CB_WRITE_MAX_FILES)
         snprintf(r->files[r->nfiles++], sizeof r->files[0], "%s", name);
+}
+
+void cb_write_report_warn(cb_write_report *r, const char *fmt, ...)
+{
+    if (!r || r->warning[0])
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(r->warning, sizeof r->warning, fmt, ap);
+    va_end(ap);
+}
+
+void cb_write_report_add_sub(cb_write_report *r, const char *sub, const cb_write_report *s,
+                             int each_file)
+{
+    char name[64];
+    if (!each_file) {
+        snprintf(name, sizeof name, "%s/ (%zu files)", sub, s->nfiles);
+        cb_write_report_add(r, name);
+    }
+    for (size_t i = 0; each_file && i < s->nfiles; i++) {
+        snprintf(name, sizeof name, "%s/%.50s", sub, s->files[i]);
+        cb_write_report_add(r, name);
+    }
+    cb_write_report_warn(r, "%s", s->warning);
+}
+
+void cb_write_begin(cb_write_frame *w, const cb_write_options **o, cb_write_report **rep)
+{
+    if (!*o) {
+        cb_write_options_default(&w->options);
+        *o = &w->options;
+    }
+    if (!*rep)
+        *rep = &w->report;
+    memset(*rep, 0, sizeof **rep);
 }
 
 cb_status cb_table_file_write(const char *dir, const char *name, const cb_field_table *t,

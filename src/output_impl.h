@@ -23,6 +23,32 @@ json_t *cb_json_root(cb_json *j);
 /* Append a file name to a write report (ignored past CB_WRITE_MAX_FILES). */
 void cb_write_report_add(cb_write_report *r, const char *name);
 
+/* The first warning of a report: printf fmt into r->warning unless it holds
+ * one already (an empty result leaves it empty). */
+void cb_write_report_warn(cb_write_report *r, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* A sub-study written into the directory SUB (its report s) in r: listed as
+ * that directory, "SUB/ (N files)", or file by file, "SUB/NAME" (each_file);
+ * its warning where r has none. r->images is the caller's. */
+void cb_write_report_add_sub(cb_write_report *r, const char *sub, const cb_write_report *s,
+                             int each_file);
+
+/* The start of every study writer cb_X_write(result, dir, o, rep, err):
+ * *o the options given or, for NULL, the defaults (cb_write_options_default)
+ * kept in *w; *rep the report given or, for NULL, w's own; emptied (no
+ * files, images 0, no warning). *w must live as long as *o and *rep are
+ * used (a local of the writer). */
+typedef struct cb_write_frame {
+    cb_write_options options;
+    cb_write_report report;
+} cb_write_frame;
+
+void cb_write_begin(cb_write_frame *w, const cb_write_options **o, cb_write_report **rep);
+
 /* DIR/NAME as a CSV of n records of table t, atomically; added to rep. */
 cb_status cb_table_file_write(const char *dir, const char *name, const cb_field_table *t,
                               const void *records, size_t n, cb_write_report *rep,

@@ -191,26 +191,32 @@ int plot_render(const char *dir, const char *name, int width, int height,
     return 0;
 }
 
-cb_status plot_render_report(const char *dir, const char *name, int width, int height,
-                             const char *body, const char *what, cb_write_report *rep,
-                             cb_error *err)
+void plot_report(cb_write_report *rep, const char *name, int rc, const char *warning)
 {
-    char why[512];
-    const int rc = plot_render(dir, name, width, height, body, why, sizeof why);
-    if (rc == 1)
-        return cb_error_set(err, CB_ERR_FILE, "%s: %s", what, why);
-    char file[64];
+    char file[80];
     snprintf(file, sizeof file, "%s.gp", name);
     cb_write_report_add(rep, file);
-    if (rc == 2) {
-        if (!rep->warning[0])
-            snprintf(rep->warning, sizeof rep->warning, "%s: %.480s", what, why);
+    if (rc != 0) {
+        cb_write_report_warn(rep, "%s", warning);
         rep->images = 0;
-        return CB_OK;
+        return;
     }
     snprintf(file, sizeof file, "%s.png", name);
     cb_write_report_add(rep, file);
     snprintf(file, sizeof file, "%s.svg", name);
     cb_write_report_add(rep, file);
+}
+
+cb_status plot_render_report(const char *dir, const char *name, int width, int height,
+                             const char *body, const char *what, cb_write_report *rep,
+                             cb_error *err)
+{
+    char why[512], warning[512];
+    const int rc = plot_render(dir, name, width, height, body, why, sizeof why);
+    if (rc == 1)
+        return cb_error_set(err, CB_ERR_FILE, "%s: %s", what, why);
+    if (rc == 2)
+        snprintf(warning, sizeof warning, "%s: %.480s", what, why);
+    plot_report(rep, name, rc, rc == 2 ? warning : "");
     return CB_OK;
 }

@@ -30,10 +30,14 @@ int plot_render(const char *dir, const char *name, int width, int height,
  * the bodies may `eval`-free include at their start). */
 extern const char plot_style[];
 
-/* plot_render, then record the picture in rep: NAME.gp always, NAME.png and
- * NAME.svg when rendered, else rep->images = 0 and the first warning
- * "WHAT: why". CB_ERR_FILE ("WHAT: why") when the script cannot be written. */
+/* Record in rep the picture NAME that plot_render returned rc (0 or 2) for:
+ * NAME.gp always, NAME.png and NAME.svg when rendered (rc 0), else
+ * rep->images = 0 and, as rep's first warning, `warning`. */
 struct cb_write_report;
+void plot_report(struct cb_write_report *rep, const char *name, int rc, const char *warning);
+
+/* plot_render, then plot_report with the warning "WHAT: why". CB_ERR_FILE
+ * ("WHAT: why") when the script cannot be written. */
 cb_status plot_render_report(const char *dir, const char *name, int width, int height,
                              const char *body, const char *what, struct cb_write_report *rep,
                              cb_error *err);

@@ -461,15 +461,8 @@ static cb_status plot_pv(const char *dir, const RR *r, cb_write_report *rep, cb_
 cb_status cb_ripple_write(const cb_ripple_result *r, const char *dir, const cb_write_options *o,
                           cb_write_report *rep, cb_error *err)
 {
-    cb_write_options def;
-    if (!o) {
-        cb_write_options_default(&def);
-        o = &def;
-    }
-    cb_write_report local;
-    if (!rep)
-        rep = &local;
-    memset(rep, 0, sizeof *rep);
+    cb_write_frame w;
+    cb_write_begin(&w, &o, &rep);
     if (!r || !r->samples || !r->harmonics || !r->angles.theta)
         return cb_error_set(err, CB_ERR_INPUT, "ripple: no result to write (run cb_ripple_run first)");
     cb_status st = cb_mkdir(dir, err);

@@ -247,15 +247,8 @@ cb_status cb_precompression_write(const cb_precompression_result *r, const char 
                                   const cb_write_options *o, cb_write_report *rep,
                                   cb_error *err)
 {
-    cb_write_options def;
-    if (!o) {
-        cb_write_options_default(&def);
-        o = &def;
-    }
-    cb_write_report local;
-    if (!rep)
-        rep = &local;
-    memset(rep, 0, sizeof *rep);
+    cb_write_frame w;
+    cb_write_begin(&w, &o, &rep);
     if (!r || !r->rows || r->n < 1)
         return cb_error_set(err, CB_ERR_INPUT,
                             "precompression: no result to write (run cb_precompression_run first)");

@@ -539,15 +539,8 @@ cb_status cb_simulate_write(const cb_simulate_result *r, const char *dir,
                             const cb_write_options *o, cb_write_report *rep,
                             cb_error *err)
 {
-    cb_write_options def;
-    if (!o) {
-        cb_write_options_default(&def);
-        o = &def;
-    }
-    cb_write_report local;
-    if (!rep)
-        rep = &local;
-    memset(rep, 0, sizeof *rep);
+    cb_write_frame w;
+    cb_write_begin(&w, &o, &rep);
     if (!r || !r->time || r->samples < 4 || r->pistons <= 0 || !(r->omega > 0.0))
         return cb_error_set(err, CB_ERR_INPUT, "simulate: no result to write (run cb_simulate_run first)");
     const size_t n = (size_t)r->samples, np = (size_t)r->pistons;

@@ -386,17 +386,12 @@ static cb_status write_hdf5(const cb_sweep_result *r, const effects *x, const ch
 cb_status cb_sweep_write(const cb_sweep_result *r, const char *dir,
                          const cb_write_options *options, cb_write_report *report, cb_error *err)
 {
-    cb_write_report local;
-    cb_write_report *rep = report ? report : &local;
-    memset(rep, 0, sizeof *rep);
+    cb_write_frame w;
+    cb_write_report *rep = report;
+    cb_write_begin(&w, &options, &rep);
     rep->images = 1;
     if (!r || !dir || !r->evals || !r->values)
         return cb_error_set(err, CB_ERR_INPUT, "cb_sweep_write: no sweep result or directory");
-    cb_write_options defaults;
-    if (!options) {
-        cb_write_options_default(&defaults);
-        options = &defaults;
-    }
     if (options->hdf5 && !cb_hdf5_available())
         return cb_error_set_param(err, CB_ERR_INPUT, "write.hdf5",
                                   "sweep.h5: this camboost was built without HDF5 (libhdf5-dev)");
