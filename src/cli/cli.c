@@ -122,6 +122,14 @@ int cli_wants_help(int argc, char **argv)
     return 0;
 }
 
+int cli_help(int argc, char **argv, const char *help)
+{
+    if (!cli_wants_help(argc, argv))
+        return 0;
+    fputs(help, stdout);
+    return 1;
+}
+
 /* The directories this run holds (released when the process ends). */
 #define CLI_LOCKS 16
 static cb_dir_lock held[CLI_LOCKS];
@@ -278,6 +286,33 @@ void cli_warn_report(const cb_write_report *rep)
 {
     if (rep && rep->warning[0])
         fprintf(stderr, "camboost: warning: %s\n", rep->warning);
+}
+
+int cli_written(cb_status st, const cb_error *err, const cb_write_report *rep)
+{
+    if (st != CB_OK)
+        return cli_fail_err(CLI_FAIL, err);
+    cli_warn_report(rep);
+    return CLI_OK;
+}
+
+cb_status cli_json_add_files(cb_json *j, const char *dir, const cb_write_report *rep)
+{
+    char paths[CB_WRITE_MAX_FILES][1200];
+    const char *files[CB_WRITE_MAX_FILES];
+    for (size_t i = 0; i < rep->nfiles; i++) {
+        snprintf(paths[i], sizeof paths[i], "%s/%s", dir, rep->files[i]);
+        files[i] = paths[i];
+    }
+    return cb_json_add_texts(j, "files", files, rep->nfiles);
+}
+
+void cli_print_files(const char *dir, const cb_write_report *rep)
+{
+    printf("\nwrote:");
+    for (size_t i = 0; i < rep->nfiles; i++)
+        printf(" %s/%s", dir, rep->files[i]);
+    printf("\n");
 }
 
 const char *cli_num(char *buf, size_t n, const char *fmt, double v)

@@ -90,6 +90,9 @@ int cli_json_print(json_t *root); /* pretty to stdout, frees root */
 
 /* Standard --help handling: prints usage to stdout when asked. */
 int cli_wants_help(int argc, char **argv);
+/* The same, printing help on stdout: 1 when it was asked for (the command
+ * then returns CLI_OK). */
+int cli_help(int argc, char **argv, const char *help);
 
 /* ---- table-driven options ---------------------------------------------------
  * One row per option; cli_parse walks argv once, converts each value with the
@@ -133,5 +136,15 @@ int cli_fail_err_map(int code, const cb_error *err, const char *const (*extra)[2
 /* Print the write report's warning (pictures not rendered) once, on stderr. */
 struct cb_write_report;
 void cli_warn_report(const struct cb_write_report *rep);
+
+/* The end of a study's writing, st what its writer (cb_X_write) returned:
+ * a failure reported (err) as CLI_FAIL; else the warning of rep (NULL: not
+ * shown) and CLI_OK. */
+int cli_written(cb_status st, const cb_error *err, const struct cb_write_report *rep);
+
+/* The files of a write report as DIR/NAME: the JSON array "files"; the
+ * line "wrote: DIR/NAME ..." on stdout, after an empty line. */
+cb_status cli_json_add_files(cb_json *j, const char *dir, const struct cb_write_report *rep);
+void cli_print_files(const char *dir, const struct cb_write_report *rep);
 
 #endif

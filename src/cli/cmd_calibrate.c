@@ -195,29 +195,19 @@ static void print_tables(const calibrate_opts *o, const cb_calibrate *r, const c
                    cli_num(s[1], 32, "%.2f", cb_field_value(fq->sub, sp, &r->loo_flow)));
         }
     }
-    if (!o->quiet) {
-        printf("\nwrote:");
-        for (size_t i = 0; i < rep->nfiles; i++)
-            printf(" %s/%s", o->out, rep->files[i]);
-        printf("\n");
-    }
+    if (!o->quiet)
+        cli_print_files(o->out, rep);
 }
 
 static int print_json(const cb_calibrate *r, const char *dir, const cb_write_report *rep)
 {
-    char paths[CB_WRITE_MAX_FILES][1200];
-    const char *files[CB_WRITE_MAX_FILES];
-    for (size_t i = 0; i < rep->nfiles; i++) {
-        snprintf(paths[i], sizeof paths[i], "%s/%s", dir, rep->files[i]);
-        files[i] = paths[i];
-    }
     char ini[1200];
     snprintf(ini, sizeof ini, "%s/calibrated.ini", dir);
     cb_json *j = cb_json_new();
     cb_status st = j ? cb_calibrate_json(r, j, NULL) : CB_ERR_NOMEM;
     if (st == CB_OK)
         st = cb_json_add_text(j, "calibrated_design", ini);
-    if (st == CB_OK && (st = cb_json_add_texts(j, "files", files, rep->nfiles)) == CB_OK)
+    if (st == CB_OK && (st = cli_json_add_files(j, dir, rep)) == CB_OK)
         st = cb_json_write(stdout, j, NULL);
     cb_json_free(j);
     return st == CB_OK ? CLI_OK : cli_fail(CLI_FAIL, "stdout: JSON output failed");
@@ -225,10 +215,8 @@ static int print_json(const cb_calibrate *r, const char *dir, const cb_write_rep
 
 int cmd_calibrate(int argc, char **argv)
 {
-    if (cli_wants_help(argc, argv)) {
-        fputs(calibrate_help, stdout);
+    if (cli_help(argc, argv, calibrate_help))
         return CLI_OK;
-    }
     calibrate_opts o;
     cb_calibrate_settings s;
     int rc = parse_calibrate(argc, argv, &o, &s);
@@ -256,12 +244,8 @@ int cmd_calibrate(int argc, char **argv)
     cb_write_options_default(&wo);
     wo.plots = !o.no_plots;
     cb_write_report rep;
-    if ((rc = cli_lock_dir(o.out)) != CLI_OK)
-        ; /* another run writes there (reported) */
-    else if (cb_calibrate_write(&r, o.out, &wo, &rep, &err) != CB_OK)
-        rc = cli_fail_err(CLI_FAIL, &err);
-    else if (!o.quiet)
-        cli_warn_report(&rep);
+    if ((rc = cli_lock_dir(o.out)) == CLI_OK) /* else another run writes there (reported) */
+        rc = cli_written(cb_calibrate_write(&r, o.out, &wo, &rep, &err), &err, o.quiet ? NULL : &rep);
     if (rc == CLI_OK && o.json)
         rc = print_json(&r, o.out, &rep);
     else if (rc == CLI_OK)

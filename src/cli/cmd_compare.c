@@ -116,26 +116,16 @@ static void print_tables(const compare_opts *o, const cb_compare *r, const cb_wr
         for (int i = 0; i < r->nskipped; i++)
             printf("  %s\n", r->skipped[i].message);
     }
-    if (!o->quiet) {
-        printf("\nwrote:");
-        for (size_t i = 0; i < rep->nfiles; i++)
-            printf(" %s/%s", o->out, rep->files[i]);
-        printf("\n");
-    }
+    if (!o->quiet)
+        cli_print_files(o->out, rep);
 }
 
 /* `compare --json`: the "compare" field table, then the files written. */
 static int print_json(const cb_compare *r, const char *dir, const cb_write_report *rep)
 {
-    char paths[CB_WRITE_MAX_FILES][1200];
-    const char *files[CB_WRITE_MAX_FILES];
-    for (size_t i = 0; i < rep->nfiles; i++) {
-        snprintf(paths[i], sizeof paths[i], "%s/%s", dir, rep->files[i]);
-        files[i] = paths[i];
-    }
     cb_json *j = cb_json_new();
     cb_status st = j ? cb_json_add_record(j, NULL, cb_field_table_find("compare"), r, NULL) : CB_ERR_NOMEM;
-    if (st == CB_OK && (st = cb_json_add_texts(j, "files", files, rep->nfiles)) == CB_OK)
+    if (st == CB_OK && (st = cli_json_add_files(j, dir, rep)) == CB_OK)
         st = cb_json_write(stdout, j, NULL);
     cb_json_free(j);
     return st == CB_OK ? CLI_OK : cli_fail(CLI_FAIL, "stdout: JSON output failed");
@@ -143,10 +133,8 @@ static int print_json(const cb_compare *r, const char *dir, const cb_write_repor
 
 int cmd_compare(int argc, char **argv)
 {
-    if (cli_wants_help(argc, argv)) {
-        fputs(compare_help, stdout);
+    if (cli_help(argc, argv, compare_help))
         return CLI_OK;
-    }
     compare_opts o;
     int rc = parse_compare(argc, argv, &o);
     if (rc != CLI_OK)
@@ -184,12 +172,8 @@ int cmd_compare(int argc, char **argv)
     cb_write_options_default(&wo);
     wo.plots = !o.no_plots;
     cb_write_report rep;
-    if ((rc = cli_lock_dir(o.out)) != CLI_OK)
-        ; /* another run writes there (reported) */
-    else if (cb_compare_write(&r, o.out, &wo, &rep, &err) != CB_OK)
-        rc = cli_fail_err(CLI_FAIL, &err);
-    else if (!o.quiet)
-        cli_warn_report(&rep);
+    if ((rc = cli_lock_dir(o.out)) == CLI_OK) /* else another run writes there (reported) */
+        rc = cli_written(cb_compare_write(&r, o.out, &wo, &rep, &err), &err, o.quiet ? NULL : &rep);
     if (rc == CLI_OK && o.json)
         rc = print_json(&r, o.out, &rep);
     else if (rc == CLI_OK)

@@ -149,17 +149,11 @@ static void on_progress(void *ctx, size_t n) { progress_add(ctx, n); }
 static int print_json(const map_opts *o, const cb_map *map, const cb_model *m,
                       const cb_write_report *rep, const char *plots)
 {
-    char paths[CB_WRITE_MAX_FILES][1200];
-    const char *files[CB_WRITE_MAX_FILES];
-    for (size_t k = 0; k < rep->nfiles; k++) {
-        snprintf(paths[k], sizeof paths[k], "%s/%s", o->outdir, rep->files[k]);
-        files[k] = paths[k];
-    }
     cb_error err;
     cb_json *j = cb_json_new();
     cb_status st = j ? cb_map_summary_add(j, map, m, &err) : CB_ERR_NOMEM;
     if (st == CB_OK)
-        st = cb_json_add_texts(j, "files", files, rep->nfiles);
+        st = cli_json_add_files(j, o->outdir, rep);
     if (st == CB_OK)
         st = cb_json_add_text(j, "plots", plots);
     if (st == CB_OK && rep->warning[0])
@@ -196,10 +190,8 @@ static void print_text(const map_opts *o, const cb_map *map, const cb_design *d,
 
 int cmd_map(int argc, char **argv)
 {
-    if (cli_wants_help(argc, argv)) {
-        fputs(map_help, stdout);
+    if (cli_help(argc, argv, map_help))
         return CLI_OK;
-    }
     map_opts o;
     int rc = parse_map(argc, argv, &o);
     if (rc != CLI_OK)

@@ -104,10 +104,8 @@ static int report(const point_opts *o, const cb_point *p, const cb_design *d)
 
 int cmd_point(int argc, char **argv)
 {
-    if (cli_wants_help(argc, argv)) {
-        fputs(point_help, stdout);
+    if (cli_help(argc, argv, point_help))
         return CLI_OK;
-    }
     point_opts o;
     int rc = parse_point(argc, argv, &o);
     if (rc != CLI_OK)
@@ -135,12 +133,8 @@ int cmd_point(int argc, char **argv)
         p.status != CB_POINT_NOT_CONVERGED) {
         cb_write_report rep;
         memset(&rep, 0, sizeof rep);
-        if ((rc = cli_lock_dir(o.plot_dir)) != CLI_OK)
-            ; /* another run writes there (reported) */
-        else if (cb_point_losses_plot(&p, o.plot_dir, "losses", &rep, &err) != CB_OK)
-            rc = cli_fail_err(CLI_FAIL, &err);
-        else
-            cli_warn_report(&rep);
+        if ((rc = cli_lock_dir(o.plot_dir)) == CLI_OK) /* else another run writes there (reported) */
+            rc = cli_written(cb_point_losses_plot(&p, o.plot_dir, "losses", &rep, &err), &err, &rep);
     } else if (rc == CLI_OK && o.plot_dir) {
         fprintf(stderr, "camboost: warning: point is %s: no losses picture\n", cb_point_status_name(p.status));
     }
