@@ -26,6 +26,7 @@
 #include "camboost/compare.h"
 #include "camboost/fluid.h"
 #include "camboost/point.h"
+#include "testkit.h"
 
 #define TOL_PCT 1e-6
 
@@ -34,15 +35,7 @@ static cb_model *model;
 static int setup(void **state)
 {
     (void)state;
-    cb_library_init();
-    cb_design d;
-    cb_design_reference(&d);
-    cb_error err;
-    if (cb_model_create(&d, 1.0 * CB_DEG, &model, &err) != CB_OK) {
-        fprintf(stderr, "model: %s\n", err.message);
-        return -1;
-    }
-    return 0;
+    return testkit_reference_model(1.0 * CB_DEG, &model);
 }
 
 static int teardown(void **state)
@@ -104,10 +97,9 @@ static void solve(const cond *c, cb_point *p)
 
 /* A bench file whose "measured" outlet is the solver's at the same inputs,
  * divided by (1 + e/100) so that eq. 15 gives exactly e. */
-static void write_bench(char *path, size_t n, const double *ep, const double *eq)
+static void bench_text(char *text, size_t n, const double *ep, const double *eq)
 {
-    char text[8192];
-    size_t len = (size_t)snprintf(text, sizeof text,
+    size_t len = (size_t)snprintf(text, n,
                                   "# synthetic bench file (test_compare.c)\n"
                                   "p1_bar,q1_lpm,p3_bar,temp_c,p2_bar,q2_lpm\n");
     for (size_t i = 0; i < NCONDS; i++) {
@@ -115,22 +107,41 @@ static void write_bench(char *path, size_t n, const double *ep, const double *eq
         solve(&conds[i], &p);
         const double fp = 1.0 + (ep ? ep[i] : 0.0) / 100.0;
         const double fq = 1.0 + (eq ? eq[i] : 0.0) / 100.0;
-        len += (size_t)snprintf(text + len, sizeof text - len, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+        len += (size_t)snprintf(text + len, n - len, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
                                 conds[i].p1_bar, conds[i].q1_lpm, conds[i].p3_bar, conds[i].temp_c,
                                 p.p2 / CB_BAR / fp, p.q2 / CB_LPM / fq);
     }
+}
+
+static void write_bench(char *path, size_t n, const double *ep, const double *eq)
+{
+    char text[8192];
+    bench_text(text, sizeof text, ep, eq);
     write_temp(path, n, text);
 }
 
-static void run_file(const char *path, int skip_bad, cb_bench *b, cb_compare *r)
+/* The bench file text (a temporary file, removed), loaded and compared. */
+static void run_text(const char *text, cb_bench *b, cb_compare *r)
 {
+    char path[256];
+    write_temp(path, sizeof path, text);
     cb_error err;
-    cb_status st = cb_bench_load(model, path, skip_bad, b, &err);
+    cb_status st = cb_bench_load(model, path, 0, b, &err);
+    remove(path);
     if (st != CB_OK)
         fail_msg("load: %s", err.message);
     st = cb_compare_run(model, b, CB_LOSS_ALL, NULL, NULL, r, &err);
     if (st != CB_OK)
         fail_msg("run: %s", err.message);
+}
+
+/* write_bench's file with the errors ep, eq (NULL: none), loaded and
+ * compared. */
+static void run_bench(const double *ep, const double *eq, cb_bench *b, cb_compare *r)
+{
+    char text[8192];
+    bench_text(text, sizeof text, ep, eq);
+    run_text(text, b, r);
 }
 
 /* The solver's own outputs, fed back as measurements, compare at 0 % for
@@ -139,12 +150,9 @@ static void run_file(const char *path, int skip_bad, cb_bench *b, cb_compare *r)
 static void test_solver_outputs_compare_at_zero_error(void **state)
 {
     (void)state;
-    char path[256];
-    write_bench(path, sizeof path, NULL, NULL);
     cb_bench b;
     cb_compare r;
-    run_file(path, 0, &b, &r);
-    remove(path);
+    run_bench(NULL, NULL, &b, &r);
     assert_int_equal(b.n, NCONDS);
     assert_int_equal(r.nincluded, NCONDS);
     for (int i = 0; i < r.n; i++) {
@@ -171,12 +179,9 @@ static void test_known_perturbation_gives_exact_error(void **state)
         ep[i] = 2.0;
         eq[i] = 0.0;
     }
-    char path[256];
-    write_bench(path, sizeof path, ep, eq);
     cb_bench b;
     cb_compare r;
-    run_file(path, 0, &b, &r);
-    remove(path);
+    run_bench(ep, eq, &b, &r);
     for (int i = 0; i < r.n; i++) {
         assert_abs(r.points[i].pressure_error_pct, 2.0, TOL_PCT, "pressure error");
         assert_abs(r.points[i].flow_error_pct, 0.0, TOL_PCT, "flow error");
@@ -200,12 +205,9 @@ static void test_min_max_mean_of_signed_errors(void **state)
         mp += ep[i] / NCONDS;
         mq += eq[i] / NCONDS;
     }
-    char path[256];
-    write_bench(path, sizeof path, ep, eq);
     cb_bench b;
     cb_compare r;
-    run_file(path, 0, &b, &r);
-    remove(path);
+    run_bench(ep, eq, &b, &r);
     assert_int_equal(r.pressure.n, NCONDS);
     assert_abs(r.pressure.min, -8.64, TOL_PCT, "pressure min");
     assert_abs(r.pressure.max, 6.62, TOL_PCT, "pressure max");
@@ -250,17 +252,15 @@ static void test_columns_any_order_extras_ignored_defaults(void **state)
     solve(&c0, &p0);
     solve(&c1, &p1);
     solve(&c2, &p2);
-    char text[2048], path[256];
+    char text[2048];
     /* no p3_bar and no temp_c column at all */
     snprintf(text, sizeof text,
              "q2_lpm,operator,p2_bar,point,q1_lpm,p1_bar\n"
              "%.17g,anne,%.17g,1,20,150\n",
              p0.q2 / CB_LPM, p0.p2 / CB_BAR);
-    write_temp(path, sizeof path, text);
     cb_bench b;
     cb_compare r;
-    run_file(path, 0, &b, &r);
-    remove(path);
+    run_text(text, &b, &r);
     assert_int_equal(b.n, 1);
     assert_abs(b.points[0].p3, 20.0 * CB_BAR, 0.0, "p3 default");
     assert_abs(b.points[0].temp, (50.0 + CB_ZERO_CELSIUS_K), 0.0, "temperature default");
@@ -276,9 +276,7 @@ static void test_columns_any_order_extras_ignored_defaults(void **state)
              ",%.17g,9,12,15,120,%.17g\n"
              "30,%.17g,9,8,,140,%.17g\n",
              p0.p2 / CB_BAR, p0.q2 / CB_LPM, p1.p2 / CB_BAR, p1.q2 / CB_LPM, p2.p2 / CB_BAR, p2.q2 / CB_LPM);
-    write_temp(path, sizeof path, text);
-    run_file(path, 0, &b, &r);
-    remove(path);
+    run_text(text, &b, &r);
     assert_int_equal(b.n, 3);
     assert_abs(b.points[0].p3, 20.0 * CB_BAR, 0.0, "empty p3 field");
     assert_abs(b.points[0].temp, (50.0 + CB_ZERO_CELSIUS_K), 0.0, "empty temperature field");
@@ -391,17 +389,15 @@ static void test_inoperable_point_excluded_from_statistics(void **state)
     (void)state;
     cb_point p0;
     solve(&conds[1], &p0);
-    char text[1024], path[256];
+    char text[1024];
     snprintf(text, sizeof text,
              "p1_bar,q1_lpm,p2_bar,q2_lpm\n"
              "%.17g,%.17g,%.17g,%.17g\n"
              "400,0.1,800,0.05\n",
              conds[1].p1_bar, conds[1].q1_lpm, p0.p2 / CB_BAR / 1.03, p0.q2 / CB_LPM / 0.99);
-    write_temp(path, sizeof path, text);
     cb_bench b;
     cb_compare r;
-    run_file(path, 0, &b, &r);
-    remove(path);
+    run_text(text, &b, &r);
     assert_int_equal(r.n, 2);
     assert_int_equal(r.nincluded, 1);
     assert_int_equal(r.points[1].status, CB_POINT_INOPERABLE);

@@ -27,6 +27,7 @@
 #include "camboost/fields.h"
 #include "camboost/output.h"
 #include "camboost/units.h"
+#include "testkit.h"
 
 static cb_model *model;
 static char tmpdir[256];
@@ -45,49 +46,17 @@ static const cond conds[] = {
 static int setup(void **state)
 {
     (void)state;
-    cb_library_init();
-    cb_design d;
-    cb_design_reference(&d);
-    cb_error err;
-    if (cb_model_create(&d, 2.0 * CB_DEG, &model, &err) != CB_OK) {
-        fprintf(stderr, "model: %s\n", err.message);
+    if (testkit_reference_model(2.0 * CB_DEG, &model) != 0)
         return -1;
-    }
-    snprintf(tmpdir, sizeof tmpdir, "%s/cb_test_compare_write_XXXXXX",
-             getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
-    return mkdtemp(tmpdir) ? 0 : -1;
+    return testkit_scratch(tmpdir, sizeof tmpdir, "cb_test_compare_write");
 }
 
 static int teardown(void **state)
 {
     (void)state;
     cb_model_free(model);
-    char cmd[400];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-    return system(cmd) == 0 ? 0 : -1;
-}
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    assert_non_null(s);
-    assert_int_equal(fread(s, 1, (size_t)n, f), (size_t)n);
-    s[n] = '\0';
-    fclose(f);
-    return s;
-}
-
-static int exists(const char *dir, const char *name)
-{
-    char p[600];
-    snprintf(p, sizeof p, "%s/%s", dir, name);
-    return access(p, F_OK) == 0;
+    testkit_remove_tree(tmpdir);
+    return 0;
 }
 
 /* The bench file: header on line 1, the three solver points perturbed
@@ -175,9 +144,9 @@ static void test_csv_holds_known_errors_and_excluded_point(void **state)
     assert_int_equal(cb_compare_write(&r, dir, &o, &rep, &err), CB_OK);
     assert_int_equal(rep.nfiles, 1);
     assert_string_equal(rep.files[0], "compare.csv");
-    assert_false(exists(dir, "compare_pressure.gp"));
+    assert_false(testkit_exists(dir, "compare_pressure.gp"));
     snprintf(path, sizeof path, "%s/compare.csv", dir);
-    char *csv = slurp(path);
+    char *csv = testkit_slurp(NULL, path);
     assert_non_null(csv);
     assert_null(strstr(csv, "nan"));
     assert_null(strstr(csv, "inf"));
@@ -327,14 +296,14 @@ static void test_pictures_plot_the_named_columns(void **state)
     cb_error err;
     assert_int_equal(cb_compare_write(&r, dir, NULL, &rep, &err), CB_OK);
     snprintf(path, sizeof path, "%s/compare.csv", dir);
-    char *csv = slurp(path);
+    char *csv = testkit_slurp(NULL, path);
     assert_non_null(csv);
     const char *names[2][2] = {{"p2_measured_bar", "p2_simulated_bar"},
                                {"q2_measured_lpm", "q2_simulated_lpm"}};
     const char *pics[2] = {"compare_pressure", "compare_flow"};
     for (int k = 0; k < 2; k++) {
         snprintf(path, sizeof path, "%s/%s.gp", dir, pics[k]);
-        char *gp = slurp(path);
+        char *gp = testkit_slurp(NULL, path);
         assert_non_null(gp);
         /* simulated dots at (measured, simulated), the measured crosses on
          * y = x, both coloured by p1 */
@@ -356,7 +325,7 @@ static void test_pictures_plot_the_named_columns(void **state)
             listed |= strcmp(rep.files[i], name) == 0;
         assert_true(listed);
         snprintf(name, sizeof name, "%s.png", pics[k]);
-        assert_int_equal(exists(dir, name), cb_plot_available());
+        assert_int_equal(testkit_exists(dir, name), cb_plot_available());
     }
     assert_string_equal(rep.files[0], "compare.csv");
     if (cb_plot_available()) {

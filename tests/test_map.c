@@ -22,6 +22,7 @@
 #include "camboost/camboost.h"
 #include "camboost/design.h"
 #include "camboost/point.h"
+#include "testkit.h"
 
 
 static cb_model *model;
@@ -29,15 +30,7 @@ static cb_model *model;
 static int setup(void **state)
 {
     (void)state;
-    cb_library_init();
-    cb_design d;
-    cb_design_reference(&d);
-    cb_error err;
-    if (cb_model_create(&d, M_PI / 180.0, &model, &err) != CB_OK) {
-        print_error("cb_model_create: %s\n", err.message);
-        return -1;
-    }
-    return 0;
+    return testkit_reference_model(M_PI / 180.0, &model);
 }
 
 static int teardown(void **state)

@@ -6,8 +6,8 @@
 #include "camboost/output.h"
 #include "camboost/study.h"
 #include "camboost/units.h"
+#include "testkit.h"
 
-#include <dirent.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -25,15 +25,7 @@ static cb_model *model;
 static int setup(void **state)
 {
     (void)state;
-    cb_library_init();
-    cb_design d;
-    cb_design_reference(&d);
-    cb_error err;
-    if (cb_model_create(&d, CB_DEG, &model, &err) != CB_OK) {
-        print_error("cb_model_create: %s\n", err.message);
-        return -1;
-    }
-    return 0;
+    return testkit_reference_model(CB_DEG, &model);
 }
 
 static int teardown(void **state)
@@ -54,29 +46,6 @@ static void run_map(int np, int nq, double temp_c, cb_map *map)
     cb_error err;
     if (cb_map_run(model, &s, map, &err) != CB_OK)
         fail_msg("cb_map_run: %s", err.message);
-}
-
-static void make_scratch(char *dir, size_t n)
-{
-    snprintf(dir, n, "%s", "/tmp/cb_map_pictures.XXXXXX");
-    assert_non_null(mkdtemp(dir));
-}
-
-static void remove_tree(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (!d)
-        return;
-    struct dirent *e;
-    char path[1200];
-    while ((e = readdir(d)) != NULL) {
-        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
-            continue;
-        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-        remove(path);
-    }
-    closedir(d);
-    rmdir(dir);
 }
 
 /* ---- a reader of the CombiTable2D text format ("#1"; "double NAME(R,C)"
@@ -137,8 +106,8 @@ static void test_combi_round_trip(void **state)
     (void)state;
     cb_map map;
     run_map(6, 5, 50.0, &map);
-    char dir[64], path[128];
-    make_scratch(dir, sizeof dir);
+    char dir[256], path[400];
+    assert_int_equal(testkit_scratch(dir, sizeof dir, "cb_map_pictures"), 0);
     cb_write_options o;
     cb_write_options_default(&o);
     o.plots = 0;
@@ -183,7 +152,7 @@ static void test_combi_round_trip(void **state)
         }
     for (int k = 0; k < n; k++)
         free(t[k].v);
-    remove_tree(dir);
+    testkit_remove_tree(dir);
     cb_map_free(&map);
 }
 
@@ -210,9 +179,9 @@ static void test_fixed_ranges(void **state)
     cb_map cold, hot;
     run_map(8, 8, 30.0, &cold);
     run_map(8, 8, 90.0, &hot);
-    char d1[64], d2[64], r1[128], r2[128];
-    make_scratch(d1, sizeof d1);
-    make_scratch(d2, sizeof d2);
+    char d1[256], d2[256], r1[400], r2[400];
+    assert_int_equal(testkit_scratch(d1, sizeof d1, "cb_map_pictures"), 0);
+    assert_int_equal(testkit_scratch(d2, sizeof d2, "cb_map_pictures"), 0);
     cb_write_options o;
     cb_write_options_default(&o);
     cb_error err;
@@ -235,13 +204,13 @@ static void test_fixed_ranges(void **state)
         assert_string_equal(r1, want[k]);
         assert_string_equal(r2, want[k]);
     }
-    remove_tree(d1);
-    remove_tree(d2);
+    testkit_remove_tree(d1);
+    testkit_remove_tree(d2);
 
     /* min >= max, or not a number: refused, nothing written */
-    char d3[64];
-    make_scratch(d3, sizeof d3);
-    char sub[96];
+    char d3[256];
+    assert_int_equal(testkit_scratch(d3, sizeof d3, "cb_map_pictures"), 0);
+    char sub[400];
     snprintf(sub, sizeof sub, "%s/out", d3);
     o.map_q2 = (cb_plot_range){5.0, 5.0};
     assert_int_equal(cb_map_write(&cold, model, sub, &o, NULL, &err), CB_ERR_RANGE);
@@ -251,7 +220,7 @@ static void test_fixed_ranges(void **state)
     assert_int_equal(cb_map_write(&cold, model, sub, &o, NULL, &err), CB_ERR_RANGE);
     assert_string_equal(err.param, "write.map_efficiency");
     assert_int_equal(access(sub, F_OK), -1);
-    remove_tree(d3);
+    testkit_remove_tree(d3);
     cb_map_free(&cold);
     cb_map_free(&hot);
 }
@@ -301,8 +270,8 @@ static void test_losses_pictures(void **state)
     (void)state;
     cb_map map;
     run_map(9, 5, 50.0, &map);
-    char dir[64], path[128];
-    make_scratch(dir, sizeof dir);
+    char dir[256], path[400];
+    assert_int_equal(testkit_scratch(dir, sizeof dir, "cb_map_pictures"), 0);
     const cb_point *p = cb_map_at(&map, 4, 2);
     assert_int_equal(p->status, CB_POINT_OK);
     cb_write_report rep;
@@ -356,7 +325,7 @@ static void test_losses_pictures(void **state)
         if (fabs(row[COLS - 1] - 100.0) > 0.5)
             fail_msg("p1 %g bar: losses + power out = %g %% of the power in", row[0], row[COLS - 1]);
     }
-    remove_tree(dir);
+    testkit_remove_tree(dir);
     cb_map_free(&map);
 }
 

@@ -24,21 +24,14 @@
 #include "camboost/camboost.h"
 #include "camboost/output.h"
 #include "csv.h"
+#include "testkit.h"
 
 static cb_model *model;
 
 static int setup(void **state)
 {
     (void)state;
-    cb_library_init();
-    cb_design d;
-    cb_design_reference(&d);
-    cb_error err;
-    if (cb_model_create(&d, CB_DEG, &model, &err) != CB_OK) {
-        print_error("cb_model_create: %s\n", err.message);
-        return -1;
-    }
-    return 0;
+    return testkit_reference_model(CB_DEG, &model);
 }
 
 static int teardown(void **state)
@@ -77,31 +70,6 @@ static cb_point solve(double p1_bar, double q1_lpm, double p3_bar)
 }
 
 /* ---- scratch directories ---------------------------------------------------- */
-
-static void make_scratch(char *dir, size_t n)
-{
-    snprintf(dir, n, "%s", "/tmp/cb_map_study.XXXXXX");
-    assert_non_null(mkdtemp(dir));
-}
-
-/* Remove dir and what is in it (one level of sub-directories). */
-static void remove_tree(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (!d)
-        return;
-    struct dirent *e;
-    char path[1200];
-    while ((e = readdir(d)) != NULL) {
-        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
-            continue;
-        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-        if (remove(path) != 0)
-            remove_tree(path);
-    }
-    closedir(d);
-    rmdir(dir);
-}
 
 /* Names in dir, sorted, joined by ' ' into buf. */
 static void list_dir(const char *dir, char *buf, size_t n)
@@ -415,8 +383,8 @@ static void test_map_write_csv_reads_back(void **state)
     (void)state;
     cb_map map;
     run_map(40, 300, 4, 5, 80, 3, &map);
-    char dir[64];
-    make_scratch(dir, sizeof dir);
+    char dir[256];
+    assert_int_equal(testkit_scratch(dir, sizeof dir, "cb_map_study"), 0);
     cb_write_options o;
     cb_write_options_default(&o);
     o.plots = 0;
@@ -446,7 +414,7 @@ static void test_map_write_csv_reads_back(void **state)
         snprintf(loss[i], sizeof loss[i], "%s_w", cb_loss_name(i));
         cols[NNUM + i] = (cb_csv_column){loss[i], 1, 0.0};
     }
-    char path[128];
+    char path[400];
     snprintf(path, sizeof path, "%s/map.csv", dir);
     cb_csv_table t;
     assert_int_equal(cb_csv_read_columns(path, cols, NNUM + CB_LOSS_COUNT, 0, &t, &err), CB_OK);
@@ -481,7 +449,7 @@ static void test_map_write_csv_reads_back(void **state)
     }
     assert_null(fgets(line, sizeof line, f));
     fclose(f);
-    remove_tree(dir);
+    testkit_remove_tree(dir);
     cb_map_free(&map);
 }
 
@@ -492,8 +460,8 @@ static void test_map_write_failure_leaves_no_partial_files(void **state)
     (void)state;
     cb_map map;
     run_map(60, 300, 3, 5, 50, 2, &map);
-    char dir[64], sub[128], names[512];
-    make_scratch(dir, sizeof dir);
+    char dir[256], sub[400], names[512];
+    assert_int_equal(testkit_scratch(dir, sizeof dir, "cb_map_study"), 0);
     cb_error err;
     cb_write_report rep;
 
@@ -520,7 +488,7 @@ static void test_map_write_failure_leaves_no_partial_files(void **state)
      * fails, map.csv before it is complete, no temporary file is left */
     snprintf(sub, sizeof sub, "%s/out", dir);
     assert_int_equal(mkdir(sub, 0777), 0);
-    char blocked[160];
+    char blocked[600];
     snprintf(blocked, sizeof blocked, "%s/map.dat", sub);
     assert_int_equal(mkdir(blocked, 0777), 0);
     cb_write_options o;
@@ -529,14 +497,14 @@ static void test_map_write_failure_leaves_no_partial_files(void **state)
     assert_non_null(strstr(err.message, "map.dat"));
     list_dir(sub, names, sizeof names);
     assert_string_equal(names, "map.combi.txt map.csv map.dat");
-    char path[192];
+    char path[600];
     snprintf(path, sizeof path, "%s/map.csv", sub);
     cb_csv_table t;
     const cb_csv_column cols[] = {{"p1_bar", 1, 0}, {"power_out_w", 1, 0}};
     assert_int_equal(cb_csv_read_columns(path, cols, 2, 0, &t, &err), CB_OK);
     assert_int_equal(t.nrows, 6);
     cb_csv_table_free(&t);
-    remove_tree(dir);
+    testkit_remove_tree(dir);
     cb_map_free(&map);
 }
 
@@ -546,8 +514,8 @@ static void test_map_write_single_row_warns(void **state)
     (void)state;
     cb_map map;
     run_map(100, 100, 1, 5, 50, 3, &map);
-    char dir[64], names[512];
-    make_scratch(dir, sizeof dir);
+    char dir[256], names[512];
+    assert_int_equal(testkit_scratch(dir, sizeof dir, "cb_map_study"), 0);
     cb_write_report rep;
     cb_error err;
     assert_int_equal(cb_map_write(&map, model, dir, NULL, &rep, &err), CB_OK);
@@ -556,7 +524,7 @@ static void test_map_write_single_row_warns(void **state)
     assert_non_null(strstr(rep.warning, "at least 2 points"));
     list_dir(dir, names, sizeof names);
     assert_string_equal(names, "map.combi.txt map.csv");
-    remove_tree(dir);
+    testkit_remove_tree(dir);
     cb_map_free(&map);
 
     cb_map empty;

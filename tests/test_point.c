@@ -1257,6 +1257,34 @@ static void test_compressibility_flow_is_eq13_at_the_switch_volumes(void **state
 
 /* ---- inverse forms --------------------------------------------------------- */
 
+/* The point of conditions c solved again in the form `form`: of the solution
+ * x = {p1, Q1, p2, Q2}, the two values the form takes are given (the other
+ * two zeroed), and the solver must find the other two, status ok, to
+ * TOL_INVERSE. */
+static void check_inverse(cb_conditions c, cb_point_form form, const double x[4])
+{
+    /* which of p1, Q1, p2, Q2 each form takes */
+    static const int given[4][4] = {
+        [CB_FORM_P1_Q1] = {1, 1, 0, 0},
+        [CB_FORM_P2_Q2] = {0, 0, 1, 1},
+        [CB_FORM_Q1_P2] = {0, 1, 1, 0},
+        [CB_FORM_Q2_P1] = {1, 0, 0, 1},
+    };
+    const int *g = given[form];
+    c.form = form;
+    c.p1 = g[0] ? x[0] : 0.0;
+    c.q1 = g[1] ? x[1] : 0.0;
+    c.p2 = g[2] ? x[2] : 0.0;
+    c.q2 = g[3] ? x[3] : 0.0;
+    const cb_point p = solve(&c);
+    assert_status(&p, CB_POINT_OK);
+    const double got[4] = {p.p1, p.q1, p.p2, p.q2};
+    static const char *const name[4] = {"p1", "Q1", "p2", "Q2"};
+    for (int k = 0; k < 4; k++)
+        if (!g[k])
+            assert_rel_msg(got[k], x[k], TOL_INVERSE, name[k]);
+}
+
 /* The same equations solved for other known pairs give back the forward
  * solution: from (p1, Q1) -> (p2, Q2), the forms (p2, Q2) -> p1, Q1;
  * (Q1, p2) -> p1, Q2 (the test bench: flow set, orifice sets p2); and
@@ -1270,31 +1298,10 @@ static void test_inverse_forms_reproduce_the_forward_solution(void **state)
         const cb_conditions c = booster(pts[i][0], pts[i][1], 20);
         const cb_point f = solve(&c);
         assert_status(&f, CB_POINT_OK);
-        cb_conditions b = c;
-        b.form = CB_FORM_P2_Q2;
-        b.p1 = b.q1 = 0.0;
-        b.p2 = f.p2;
-        b.q2 = f.q2;
-        cb_point p = solve(&b);
-        assert_status(&p, CB_POINT_OK);
-        assert_rel(p.p1, c.p1, TOL_INVERSE);
-        assert_rel(p.q1, c.q1, TOL_INVERSE);
-        b = c;
-        b.form = CB_FORM_Q1_P2;
-        b.p1 = 0.0;
-        b.p2 = f.p2;
-        p = solve(&b);
-        assert_status(&p, CB_POINT_OK);
-        assert_rel(p.p1, c.p1, TOL_INVERSE);
-        assert_rel(p.q2, f.q2, TOL_INVERSE);
-        b = c;
-        b.form = CB_FORM_Q2_P1;
-        b.q1 = 0.0;
-        b.q2 = f.q2;
-        p = solve(&b);
-        assert_status(&p, CB_POINT_OK);
-        assert_rel(p.p2, f.p2, TOL_INVERSE);
-        assert_rel(p.q1, c.q1, TOL_INVERSE);
+        const double x[4] = {c.p1, c.q1, f.p2, f.q2};
+        check_inverse(c, CB_FORM_P2_Q2, x);
+        check_inverse(c, CB_FORM_Q1_P2, x);
+        check_inverse(c, CB_FORM_Q2_P1, x);
     }
 }
 
@@ -1309,31 +1316,10 @@ static void test_reducer_inverse_forms_reproduce_the_forward_solution(void **sta
         const cb_conditions c = reducer(pts[i][0], pts[i][1], 20);
         const cb_point f = solve(&c);
         assert_status(&f, CB_POINT_OK);
-        cb_conditions b = c;
-        b.form = CB_FORM_P1_Q1;
-        b.p2 = b.q2 = 0.0;
-        b.p1 = f.p1;
-        b.q1 = f.q1;
-        cb_point p = solve(&b);
-        assert_status(&p, CB_POINT_OK);
-        assert_rel(p.p2, c.p2, TOL_INVERSE);
-        assert_rel(p.q2, c.q2, TOL_INVERSE);
-        b = c;
-        b.form = CB_FORM_Q1_P2;
-        b.q2 = 0.0;
-        b.q1 = f.q1;
-        p = solve(&b);
-        assert_status(&p, CB_POINT_OK);
-        assert_rel(p.p1, f.p1, TOL_INVERSE);
-        assert_rel(p.q2, c.q2, TOL_INVERSE);
-        b = c;
-        b.form = CB_FORM_Q2_P1;
-        b.p2 = 0.0;
-        b.p1 = f.p1;
-        p = solve(&b);
-        assert_status(&p, CB_POINT_OK);
-        assert_rel(p.p2, c.p2, TOL_INVERSE);
-        assert_rel(p.q1, f.q1, TOL_INVERSE);
+        const double x[4] = {f.p1, f.q1, c.p2, c.q2};
+        check_inverse(c, CB_FORM_P1_Q1, x);
+        check_inverse(c, CB_FORM_Q1_P2, x);
+        check_inverse(c, CB_FORM_Q2_P1, x);
     }
 }
 

@@ -21,6 +21,7 @@
 #include "camboost/camboost.h"
 #include "camboost/report.h"
 #include "camboost/units.h"
+#include "testkit.h"
 
 #define STEP (4.0 * CB_DEG)
 
@@ -31,9 +32,7 @@ static int setup(void **state)
 {
     (void)state;
     cb_library_init();
-    snprintf(tmpdir, sizeof tmpdir, "%s/cb_test_report_XXXXXX",
-             getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
-    if (!mkdtemp(tmpdir) || !getcwd(cwd, sizeof cwd))
+    if (testkit_scratch(tmpdir, sizeof tmpdir, "cb_test_report") != 0 || !getcwd(cwd, sizeof cwd))
         return -1;
     return 0;
 }
@@ -43,52 +42,34 @@ static int teardown(void **state)
     (void)state;
     if (chdir(cwd) != 0)
         return -1;
-    char cmd[400];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-    return system(cmd) == 0 ? 0 : -1;
+    testkit_remove_tree(tmpdir);
+    return 0;
 }
 
-static cb_model *model_of(const cb_design *d)
+/* The reference design (named `name`; NULL: its own name), its model, and
+ * small and quick settings: a 3 x 3 map, data files only. */
+static cb_model *reference(cb_design *d, const char *name, cb_report_settings *s)
 {
+    cb_design_reference(d);
+    if (name)
+        snprintf(d->name, sizeof d->name, "%s", name);
     cb_model *m;
     cb_error err;
     if (cb_model_create(d, STEP, &m, &err) != CB_OK)
         fail_msg("model: %s", err.message);
-    return m;
-}
-
-/* Small and quick: a 3 x 3 map, data files only. */
-static void settings(cb_report_settings *s, const cb_design *d)
-{
     cb_report_settings_default(s, d);
     s->map.p1 = (cb_grid){100.0 * CB_BAR, 300.0 * CB_BAR, 3};
     s->map.q1 = (cb_grid){10.0 * CB_LPM, 30.0 * CB_LPM, 3};
     s->write.plots = 0;
+    return m;
 }
 
-static char *slurp(const char *dir, const char *name)
+/* The study, which must run. */
+static void run(cb_model *m, const cb_report_settings *s, cb_report *r)
 {
-    char path[600];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    assert_non_null(s);
-    assert_int_equal(fread(s, 1, (size_t)n, f), (size_t)n);
-    s[n] = '\0';
-    fclose(f);
-    return s;
-}
-
-static int exists(const char *dir, const char *name)
-{
-    char path[600];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    return access(path, F_OK) == 0;
+    cb_error err;
+    if (cb_report_run(m, s, r, &err) != CB_OK)
+        fail_msg("run: %s", err.message);
 }
 
 static void assert_has(const char *text, const char *part)
@@ -113,14 +94,11 @@ static void test_reference_report_key_numbers_and_files(void **state)
 {
     (void)state;
     cb_design d;
-    cb_design_reference(&d);
-    cb_model *m = model_of(&d);
     cb_report_settings s;
-    settings(&s, &d);
+    cb_model *m = reference(&d, NULL, &s);
     cb_report r;
+    run(m, &s, &r);
     cb_error err;
-    if (cb_report_run(m, &s, &r, &err) != CB_OK)
-        fail_msg("run: %s", err.message);
     assert_int_equal(r.failed, 0);
     assert_int_equal(r.bench, CB_REPORT_BENCH_REFERENCE);
     const size_t nm = strlen(r.measured), nb = strlen(CB_REPORT_REFERENCE_BENCH);
@@ -139,7 +117,7 @@ static void test_reference_report_key_numbers_and_files(void **state)
                            "ripple/ripple.csv", "ripple/harmonics.csv", "ripple/pv.csv",
                            "ripple/summary.json", "compare/compare.csv", "compare/summary.json"};
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
-        if (!exists(dir, files[i]))
+        if (!testkit_exists(dir, files[i]))
             fail_msg("%s not written", files[i]);
     assert_true(listed(&rep, "compare/"));
 
@@ -147,7 +125,7 @@ static void test_reference_report_key_numbers_and_files(void **state)
     cb_point p;
     assert_int_equal(cb_point_solve(m, &s.point, &p, NULL, &err), CB_OK);
     assert_int_equal(p.status, CB_POINT_OK);
-    char *html = slurp(dir, "index.html");
+    char *html = testkit_slurp(dir, "index.html");
     assert_non_null(html);
     char want[CB_PATH_MAX + 200];
     snprintf(want, sizeof want, "p<sub>2</sub> %.1f bar, Q<sub>2</sub> %.2f L/min, %.0f rpm, &eta; %.3f",
@@ -184,16 +162,12 @@ static void test_user_design_no_bench_and_escaped_name(void **state)
 {
     (void)state;
     cb_design d;
-    cb_design_reference(&d);
-    snprintf(d.name, sizeof d.name, "<b>&x");
-    cb_model *m = model_of(&d);
     cb_report_settings s;
-    settings(&s, &d);
+    cb_model *m = reference(&d, "<b>&x", &s);
     s.design_path = "designs/<i>\"q\".ini";
     cb_report r;
+    run(m, &s, &r);
     cb_error err;
-    if (cb_report_run(m, &s, &r, &err) != CB_OK)
-        fail_msg("run: %s", err.message);
     assert_int_equal(r.bench, CB_REPORT_BENCH_NONE);
     assert_int_equal(r.compare.n, 0);
     char dir[400];
@@ -201,10 +175,10 @@ static void test_user_design_no_bench_and_escaped_name(void **state)
     cb_write_report rep;
     if (cb_report_write(&r, dir, &rep, &err) != CB_OK)
         fail_msg("write: %s", err.message);
-    assert_false(exists(dir, "compare"));
+    assert_false(testkit_exists(dir, "compare"));
     assert_false(listed(&rep, "compare/"));
-    assert_true(exists(dir, "map/map.csv"));
-    char *html = slurp(dir, "index.html");
+    assert_true(testkit_exists(dir, "map/map.csv"));
+    char *html = testkit_slurp(dir, "index.html");
     assert_non_null(html);
     assert_has(html, "&lt;b&gt;&amp;x");
     assert_null(strstr(html, "<b>&x"));
@@ -220,8 +194,7 @@ static void test_user_design_no_bench_and_escaped_name(void **state)
     char bench[1200];
     snprintf(bench, sizeof bench, "%s/" CB_REPORT_REFERENCE_BENCH, CB_SOURCE_DIR);
     s.measured = bench;
-    if (cb_report_run(m, &s, &r, &err) != CB_OK)
-        fail_msg("run: %s", err.message);
+    run(m, &s, &r);
     assert_int_equal(r.bench, CB_REPORT_BENCH_GIVEN);
     assert_true(r.compare.n > 0);
     cb_report_free(&r);
@@ -236,10 +209,8 @@ static void test_missing_bench_file(void **state)
     (void)state;
     assert_int_equal(chdir(tmpdir), 0);
     cb_design d;
-    cb_design_reference(&d);
-    cb_model *m = model_of(&d);
     cb_report_settings s;
-    settings(&s, &d);
+    cb_model *m = reference(&d, NULL, &s);
     char missing[400];
     snprintf(missing, sizeof missing, "%s/no_such_bench.csv", tmpdir);
     s.measured = missing;
@@ -253,8 +224,7 @@ static void test_missing_bench_file(void **state)
     assert_int_equal(r.angles.steps, 0);
 
     s.measured = NULL; /* the shipped file, from the temporary directory */
-    if (cb_report_run(m, &s, &r, &err) != CB_OK)
-        fail_msg("run: %s", err.message);
+    run(m, &s, &r);
     assert_int_equal(r.bench, CB_REPORT_BENCH_REFERENCE);
     assert_true(r.compare.n > 0);
     cb_report_free(&r);
@@ -269,16 +239,13 @@ static void test_failed_study_recorded_others_written(void **state)
     (void)state;
     assert_int_equal(chdir(tmpdir), 0);
     cb_design d;
-    cb_design_reference(&d);
-    cb_model *m = model_of(&d);
     cb_report_settings s;
-    settings(&s, &d);
+    cb_model *m = reference(&d, NULL, &s);
     s.ripple.point.p1 = 400.0 * CB_BAR;
     s.ripple.point.q1 = 0.1 * CB_LPM;
     cb_report r;
+    run(m, &s, &r);
     cb_error err;
-    if (cb_report_run(m, &s, &r, &err) != CB_OK)
-        fail_msg("run: %s", err.message);
     assert_int_equal(r.failed, 1);
     assert_int_not_equal(r.status[CB_REPORT_RIPPLE], CB_OK);
     assert_true(r.message[CB_REPORT_RIPPLE][0] != '\0');
@@ -286,9 +253,9 @@ static void test_failed_study_recorded_others_written(void **state)
     char dir[400];
     snprintf(dir, sizeof dir, "%s/failed", tmpdir);
     assert_int_equal(cb_report_write(&r, dir, NULL, &err), CB_OK);
-    assert_false(exists(dir, "ripple/ripple.csv"));
-    assert_true(exists(dir, "map/map.csv"));
-    char *html = slurp(dir, "index.html");
+    assert_false(testkit_exists(dir, "ripple/ripple.csv"));
+    assert_true(testkit_exists(dir, "map/map.csv"));
+    char *html = testkit_slurp(dir, "index.html");
     assert_non_null(html);
     assert_has(html, "The ripple study could not be made");
     free(html);
