@@ -1257,32 +1257,44 @@ static void test_compressibility_flow_is_eq13_at_the_switch_volumes(void **state
 
 /* ---- inverse forms --------------------------------------------------------- */
 
-/* The point of conditions c solved again in the form `form`: of the solution
- * x = {p1, Q1, p2, Q2}, the two values the form takes are given (the other
- * two zeroed), and the solver must find the other two, status ok, to
- * TOL_INVERSE. */
-static void check_inverse(cb_conditions c, cb_point_form form, const double x[4])
+/* Which of p1, Q1, p2, Q2 each form of cb_conditions takes. */
+static const int form_given[4][4] = {
+    [CB_FORM_P1_Q1] = {1, 1, 0, 0},
+    [CB_FORM_P2_Q2] = {0, 0, 1, 1},
+    [CB_FORM_Q1_P2] = {0, 1, 1, 0},
+    [CB_FORM_Q2_P1] = {1, 0, 0, 1},
+};
+
+/* The point of conditions c solved forward, then in every other form: of
+ * the solution {p1, Q1, p2, Q2} (the pair c gives, the pair it found), the
+ * two values that form takes are given (the other two zeroed), and the
+ * solver must find the other two, status ok, to TOL_INVERSE. */
+static void check_inverse_forms(const cb_conditions c)
 {
-    /* which of p1, Q1, p2, Q2 each form takes */
-    static const int given[4][4] = {
-        [CB_FORM_P1_Q1] = {1, 1, 0, 0},
-        [CB_FORM_P2_Q2] = {0, 0, 1, 1},
-        [CB_FORM_Q1_P2] = {0, 1, 1, 0},
-        [CB_FORM_Q2_P1] = {1, 0, 0, 1},
-    };
-    const int *g = given[form];
-    c.form = form;
-    c.p1 = g[0] ? x[0] : 0.0;
-    c.q1 = g[1] ? x[1] : 0.0;
-    c.p2 = g[2] ? x[2] : 0.0;
-    c.q2 = g[3] ? x[3] : 0.0;
-    const cb_point p = solve(&c);
-    assert_status(&p, CB_POINT_OK);
-    const double got[4] = {p.p1, p.q1, p.p2, p.q2};
-    static const char *const name[4] = {"p1", "Q1", "p2", "Q2"};
+    const cb_point f = solve(&c);
+    assert_status(&f, CB_POINT_OK);
+    const double in[4] = {c.p1, c.q1, c.p2, c.q2}, out[4] = {f.p1, f.q1, f.p2, f.q2};
+    double x[4];
     for (int k = 0; k < 4; k++)
-        if (!g[k])
-            assert_rel_msg(got[k], x[k], TOL_INVERSE, name[k]);
+        x[k] = form_given[c.form][k] ? in[k] : out[k];
+    static const char *const name[4] = {"p1", "Q1", "p2", "Q2"};
+    for (int form = CB_FORM_P1_Q1; form <= CB_FORM_Q2_P1; form++) {
+        if (form == (int)c.form)
+            continue;
+        const int *g = form_given[form];
+        cb_conditions b = c;
+        b.form = (cb_point_form)form;
+        b.p1 = g[0] ? x[0] : 0.0;
+        b.q1 = g[1] ? x[1] : 0.0;
+        b.p2 = g[2] ? x[2] : 0.0;
+        b.q2 = g[3] ? x[3] : 0.0;
+        const cb_point p = solve(&b);
+        assert_status(&p, CB_POINT_OK);
+        const double got[4] = {p.p1, p.q1, p.p2, p.q2};
+        for (int k = 0; k < 4; k++)
+            if (!g[k])
+                assert_rel_msg(got[k], x[k], TOL_INVERSE, name[k]);
+    }
 }
 
 /* The same equations solved for other known pairs give back the forward
@@ -1294,15 +1306,8 @@ static void test_inverse_forms_reproduce_the_forward_solution(void **state)
 {
     (void)state;
     const double pts[][2] = {{200, 20}, {300, 10}, {120, 40}, {380, 5}};
-    for (size_t i = 0; i < 4; i++) {
-        const cb_conditions c = booster(pts[i][0], pts[i][1], 20);
-        const cb_point f = solve(&c);
-        assert_status(&f, CB_POINT_OK);
-        const double x[4] = {c.p1, c.q1, f.p2, f.q2};
-        check_inverse(c, CB_FORM_P2_Q2, x);
-        check_inverse(c, CB_FORM_Q1_P2, x);
-        check_inverse(c, CB_FORM_Q2_P1, x);
-    }
+    for (size_t i = 0; i < 4; i++)
+        check_inverse_forms(booster(pts[i][0], pts[i][1], 20));
 }
 
 /* The reducer likewise: from (p2, Q2) feeding -> (p1, Q1) delivered, the
@@ -1312,15 +1317,8 @@ static void test_reducer_inverse_forms_reproduce_the_forward_solution(void **sta
 {
     (void)state;
     const double pts[][2] = {{600, 6}, {300, 3}, {850, 10}};
-    for (size_t i = 0; i < 3; i++) {
-        const cb_conditions c = reducer(pts[i][0], pts[i][1], 20);
-        const cb_point f = solve(&c);
-        assert_status(&f, CB_POINT_OK);
-        const double x[4] = {f.p1, f.q1, c.p2, c.q2};
-        check_inverse(c, CB_FORM_P1_Q1, x);
-        check_inverse(c, CB_FORM_Q1_P2, x);
-        check_inverse(c, CB_FORM_Q2_P1, x);
-    }
+    for (size_t i = 0; i < 3; i++)
+        check_inverse_forms(reducer(pts[i][0], pts[i][1], 20));
 }
 
 /* ---- the solution itself --------------------------------------------------- */
