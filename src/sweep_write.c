@@ -419,37 +419,58 @@ cb_status cb_sweep_write(const cb_sweep_result *r, const char *dir,
 
 /* ---- the summary ------------------------------------------------------------------------ */
 
-cb_status cb_sweep_summary_add(cb_json *j, const cb_sweep_result *r, cb_error *err)
+/* The designs of each evaluation status (ok, no_solution, infeasible). */
+static void status_counts(const cb_sweep_result *r, size_t count[3])
 {
-    if (!j || !r || !r->evals)
-        return cb_error_set(err, CB_ERR_INPUT, "cb_sweep_summary_add: no sweep result");
-    long long count[3] = {0};
+    count[0] = count[1] = count[2] = 0;
     for (size_t i = 0; i < r->n; i++) {
         const cb_evaluation *e = cb_sweep_evaluation(r, i);
         if ((int)e->status >= 0 && e->status <= CB_EVAL_INFEASIBLE)
             count[e->status]++;
     }
+}
+
+/* sweep.csv's row table without the evaluation's columns, and room for one
+ * of its records; both freed with free(). */
+static cb_status summary_table(const cb_sweep_result *r, row_table **rt, unsigned char **rec,
+                               cb_error *err)
+{
+    *rt = malloc(sizeof **rt);
+    *rec = *rt ? malloc(sizeof(row_head) + 16 + cb_sweep_eval_size()) : NULL;
+    if (!*rt || !*rec) {
+        free(*rt);
+        return cb_error_set(err, CB_ERR_NOMEM, "sweep: out of memory");
+    }
+    row_table_build(*rt, r, 0);
+    return CB_OK;
+}
+
+cb_status cb_sweep_summary_add(cb_json *j, const cb_sweep_result *r, cb_error *err)
+{
+    if (!j || !r || !r->evals)
+        return cb_error_set(err, CB_ERR_INPUT, "cb_sweep_summary_add: no sweep result");
+    size_t count[3];
+    status_counts(r, count);
     cb_status st = cb_json_add_int(j, "designs", (long long)r->n);
     if (st == CB_OK)
-        st = cb_json_add_int(j, "feasible", count[CB_EVAL_OK] + count[CB_EVAL_NO_SOLUTION]);
+        st = cb_json_add_int(j, "feasible",
+                             (long long)(count[CB_EVAL_OK] + count[CB_EVAL_NO_SOLUTION]));
     if (st == CB_OK)
-        st = cb_json_add_int(j, "ok", count[CB_EVAL_OK]);
+        st = cb_json_add_int(j, "ok", (long long)count[CB_EVAL_OK]);
     if (st == CB_OK)
-        st = cb_json_add_int(j, "no_solution", count[CB_EVAL_NO_SOLUTION]);
+        st = cb_json_add_int(j, "no_solution", (long long)count[CB_EVAL_NO_SOLUTION]);
     if (st == CB_OK)
-        st = cb_json_add_int(j, "infeasible", count[CB_EVAL_INFEASIBLE]);
+        st = cb_json_add_int(j, "infeasible", (long long)count[CB_EVAL_INFEASIBLE]);
     if (st == CB_OK)
         st = cb_json_add_int(j, "resumed", (long long)r->resumed);
     if (st == CB_OK)
         st = cb_json_add_int(j, "ranks", r->ranks);
     const long b = cb_sweep_best(r);
-    row_table *rt = malloc(sizeof *rt);
-    unsigned char *rec = rt ? malloc(sizeof(row_head) + 16 + cb_sweep_eval_size()) : NULL;
-    if (!rt || !rec) {
-        free(rt);
-        return cb_error_set(err, CB_ERR_NOMEM, "sweep: out of memory");
-    }
-    row_table_build(rt, r, 0);
+    row_table *rt;
+    unsigned char *rec;
+    const cb_status sm = summary_table(r, &rt, &rec, err);
+    if (sm != CB_OK)
+        return sm;
     if (st == CB_OK && b >= 0) {
         row_fill(rt, r, (size_t)b, rec);
         st = cb_json_add_record(j, "best", &rt->t, rec, err);
@@ -473,12 +494,8 @@ cb_status cb_sweep_text_write(FILE *f, const cb_sweep_result *r, cb_error *err)
 {
     if (!f || !r || !r->evals)
         return cb_error_set(err, CB_ERR_INPUT, "cb_sweep_text_write: no sweep result");
-    size_t count[3] = {0};
-    for (size_t i = 0; i < r->n; i++) {
-        const cb_evaluation *e = cb_sweep_evaluation(r, i);
-        if ((int)e->status >= 0 && e->status <= CB_EVAL_INFEASIBLE)
-            count[e->status]++;
-    }
+    size_t count[3];
+    status_counts(r, count);
     fprintf(f, "sweep of %zu designs over %d keys (%d rank%s%s): ok %zu, no_solution %zu, "
                "infeasible %zu\n",
             r->n, r->nkeys, r->ranks, r->ranks == 1 ? "" : "s",
@@ -488,16 +505,14 @@ cb_status cb_sweep_text_write(FILE *f, const cb_sweep_result *r, cb_error *err)
         fprintf(f, "  no design with status ok\n");
         return ferror(f) ? cb_error_set(err, CB_ERR_FILE, "write failed") : CB_OK;
     }
-    row_table *rt = malloc(sizeof *rt);
-    unsigned char *rec = rt ? malloc(sizeof(row_head) + 16 + cb_sweep_eval_size()) : NULL;
-    if (!rt || !rec) {
-        free(rt);
-        return cb_error_set(err, CB_ERR_NOMEM, "sweep: out of memory");
-    }
-    row_table_build(rt, r, 0);
+    row_table *rt;
+    unsigned char *rec;
+    cb_status st = summary_table(r, &rt, &rec, err);
+    if (st != CB_OK)
+        return st;
     row_fill(rt, r, (size_t)b, rec);
     fprintf(f, "  best design by duty-weighted efficiency:\n");
-    cb_status st = cb_text_write(f, &rt->t, rec, 4, err);
+    st = cb_text_write(f, &rt->t, rec, 4, err);
     if (st == CB_OK)
         st = cb_text_write(f, &cb_evaluation_fields, rec + rt->eval_offset, 4, err);
     free(rec);
