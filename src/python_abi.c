@@ -5,10 +5,17 @@
 
 #include "camboost/abi.h"
 #include "camboost/calc.h"
+#include "camboost/calibrate.h"
+#include "camboost/compare.h"
+#include "camboost/diff.h"
+#include "camboost/duty.h"
 #include "camboost/fields.h"
+#include "camboost/optimize.h"
+#include "camboost/output.h"
 #include "camboost/ripple.h"
 #include "camboost/simulate.h"
 #include "camboost/study.h"
+#include "camboost/sweep.h"
 
 typedef struct abi_member {
     const char *name;
@@ -35,6 +42,12 @@ typedef struct abi_type {
 #define MC(T, m) {#m, offsetof(T, m), 'c', sizeof(((T *)0)->m)}
 #define MD(T, m) {#m, offsetof(T, m), 'd', sizeof(((T *)0)->m) / sizeof(double)}
 #define MCN(T, name, m) {name, offsetof(T, m), 'c', sizeof(((T *)0)->m)}
+/* an array of strings (char m[N][L]): its count is one string's bytes, L */
+#define MCS(T, m) {#m, offsetof(T, m), 'c', sizeof(((T *)0)->m[0])}
+/* an embedded struct (kind 's', count 1) or an array of them (count N) */
+#define MS(T, m) {#m, offsetof(T, m), 's', sizeof(((T *)0)->m) / sizeof(((T *)0)->m[0])}
+#define MS1(T, name, m) {name, offsetof(T, m), 's', 1}
+#define MSN(T, name, m) {name, offsetof(T, m), 's', sizeof(((T *)0)->m) / sizeof(((T *)0)->m[0])}
 #define TYPE(T, arr) {#T, sizeof(T), arr, sizeof arr / sizeof arr[0]}
 
 static const abi_member error_members[] = {
@@ -116,6 +129,111 @@ static const abi_member calc_result_members[] = {
     MCN(cb_calc_result, "head.calc", head.calc), MCN(cb_calc_result, "head.design", head.design),
 };
 
+/* ---- the design studies: duty, sweep, optimize, calibrate, compare, diff ---- */
+
+static const abi_member write_options_members[] = {M(cb_write_options, plots),
+                                                   M(cb_write_options, hdf5)};
+
+static const abi_member write_report_members[] = {
+    MZ(cb_write_report, nfiles), MCS(cb_write_report, files), M(cb_write_report, images),
+    MC(cb_write_report, warning),
+};
+
+static const abi_member dir_lock_members[] = {M(cb_dir_lock, slot)};
+
+static const abi_member duty_point_members[] = {
+    MC(cb_duty_point, name), M(cb_duty_point, p1),   M(cb_duty_point, q1),
+    M(cb_duty_point, p3),    M(cb_duty_point, temp), M(cb_duty_point, weight),
+};
+
+static const abi_member duty_members[] = {M(cb_duty, n), MS(cb_duty, point)};
+
+static const abi_member evaluation_members[] = {
+    M(cb_evaluation, status), M(cb_evaluation, points), MS(cb_evaluation, point),
+};
+
+static const abi_member param_range_members[] = {
+    MC(cb_param_range, name), M(cb_param_range, integer), M(cb_param_range, lo),
+    M(cb_param_range, hi),    M(cb_param_range, nlevels),
+};
+
+static const abi_member sweep_settings_members[] = {
+    M(cb_sweep_settings, nkeys), MS1(cb_sweep_settings, "duty", duty),
+    M(cb_sweep_settings, threads), M(cb_sweep_settings, resume), MC(cb_sweep_settings, journal),
+};
+
+static const abi_member sweep_result_members[] = {
+    M(cb_sweep_result, rank),   MZ(cb_sweep_result, n),      M(cb_sweep_result, nkeys),
+    MCS(cb_sweep_result, key),  M(cb_sweep_result, values),  M(cb_sweep_result, evals),
+    MZ(cb_sweep_result, resumed), M(cb_sweep_result, ranks), MC(cb_sweep_result, journal),
+};
+
+static const abi_member optimize_settings_members[] = {
+    M(cb_optimize_settings, threads),
+    MN(cb_optimize_settings, "map_p1.from", map_p1.from), MN(cb_optimize_settings, "map_p1.to", map_p1.to),
+    MN(cb_optimize_settings, "map_p1.n", map_p1.n),       MN(cb_optimize_settings, "map_q1.from", map_q1.from),
+    MN(cb_optimize_settings, "map_q1.to", map_q1.to),     MN(cb_optimize_settings, "map_q1.n", map_q1.n),
+};
+
+static const abi_member optimize_eval_members[] = {MD(cb_optimize_eval, choice),
+                                                   MD(cb_optimize_eval, x)};
+
+static const abi_member optimize_pareto_point_members[] = {MD(cb_optimize_pareto_point, x),
+                                                           MD(cb_optimize_pareto_point, choice)};
+
+static const abi_member optimize_result_members[] = {
+    MN(cb_optimize_result, "settings.nfree", settings.nfree),
+    MSN(cb_optimize_result, "settings.free", settings.free),
+    MN(cb_optimize_result, "settings.nchoices", settings.nchoices),
+    MSN(cb_optimize_result, "settings.choice", settings.choice),
+    MN(cb_optimize_result, "settings.duty.n", settings.duty.n),
+    MSN(cb_optimize_result, "settings.duty.point", settings.duty.point),
+    M(cb_optimize_result, found),       MC(cb_optimize_result, message),
+    MS1(cb_optimize_result, "reference", reference), M(cb_optimize_result, reference_value),
+    M(cb_optimize_result, reference_feasible), MS1(cb_optimize_result, "best", best),
+    MS1(cb_optimize_result, "best_eval", best_eval), M(cb_optimize_result, best_value),
+    M(cb_optimize_result, best_index),  M(cb_optimize_result, ncombos),
+    M(cb_optimize_result, evaluations), MZ(cb_optimize_result, nhistory),
+    M(cb_optimize_result, history),     M(cb_optimize_result, nconstraints),
+    MS(cb_optimize_result, constraints), M(cb_optimize_result, npareto),
+    MS(cb_optimize_result, pareto),
+};
+
+static const abi_member calibrate_settings_members[] = {
+    M(cb_calibrate_settings, measured), M(cb_calibrate_settings, fit),
+    M(cb_calibrate_settings, skip_bad), M(cb_calibrate_settings, step),
+    M(cb_calibrate_settings, losses),   M(cb_calibrate_settings, threads),
+    M(cb_calibrate_settings, max_iterations), M(cb_calibrate_settings, loo),
+};
+
+static const abi_member calibrate_members[] = {
+    M(cb_calibrate, nparams), M(cb_calibrate, params), M(cb_calibrate, ncorr),
+    M(cb_calibrate, corr),    M(cb_calibrate, ntable1), M(cb_calibrate, table1),
+    M(cb_calibrate, nloo),    M(cb_calibrate, loo),     MS1(cb_calibrate, "design", design),
+};
+
+static const abi_member compare_settings_members[] = {
+    M(cb_compare_settings, measured), M(cb_compare_settings, skip_bad),
+    M(cb_compare_settings, losses),   M(cb_compare_settings, threads),
+};
+
+static const abi_member compare_members[] = {M(cb_compare, n), M(cb_compare, points),
+                                             M(cb_compare, nincluded)};
+
+static const abi_member diff_settings_members[] = {
+    CONDITIONS(cb_diff_settings, "rated.", rated.),
+    M(cb_diff_settings, maps),
+    MN(cb_diff_settings, "map.p1.from", map.p1.from), MN(cb_diff_settings, "map.p1.to", map.p1.to),
+    MN(cb_diff_settings, "map.p1.n", map.p1.n),       MN(cb_diff_settings, "map.q1.from", map.q1.from),
+    MN(cb_diff_settings, "map.q1.to", map.q1.to),     MN(cb_diff_settings, "map.q1.n", map.q1.n),
+    MN(cb_diff_settings, "map.threads", map.threads), M(cb_diff_settings, step),
+};
+
+static const abi_member diff_members[] = {
+    MZ(cb_diff, nparams), M(cb_diff, params), MS(cb_diff, design), M(cb_diff, has_maps),
+    MZ(cb_diff, ncells),  M(cb_diff, cells),
+};
+
 static const abi_member field_members[] = {
     M(cb_field, name),   M(cb_field, unit),     M(cb_field, description), M(cb_field, type),
     MZ(cb_field, offset), M(cb_field, scale),   M(cb_field, shift),       M(cb_field, format),
@@ -145,6 +263,25 @@ static const abi_type types[] = {
     TYPE(cb_calc_input, calc_input_members),
     TYPE(cb_calc_inputs, calc_inputs_members),
     TYPE(cb_calc_result, calc_result_members),
+    TYPE(cb_write_options, write_options_members),
+    TYPE(cb_write_report, write_report_members),
+    TYPE(cb_dir_lock, dir_lock_members),
+    TYPE(cb_duty_point, duty_point_members),
+    TYPE(cb_duty, duty_members),
+    TYPE(cb_evaluation, evaluation_members),
+    TYPE(cb_param_range, param_range_members),
+    TYPE(cb_sweep_settings, sweep_settings_members),
+    TYPE(cb_sweep_result, sweep_result_members),
+    TYPE(cb_optimize_settings, optimize_settings_members),
+    TYPE(cb_optimize_eval, optimize_eval_members),
+    TYPE(cb_optimize_pareto_point, optimize_pareto_point_members),
+    TYPE(cb_optimize_result, optimize_result_members),
+    TYPE(cb_calibrate_settings, calibrate_settings_members),
+    TYPE(cb_calibrate, calibrate_members),
+    TYPE(cb_compare_settings, compare_settings_members),
+    TYPE(cb_compare, compare_members),
+    TYPE(cb_diff_settings, diff_settings_members),
+    TYPE(cb_diff, diff_members),
     TYPE(cb_field, field_members),
     TYPE(cb_field_table, field_table_members),
 };

@@ -28,7 +28,9 @@ except ImportError:  # pragma: no cover - depends on the machine
     _np = None
 
 __all__ = ["Design", "Result", "MapResult", "RippleResult", "SimulateResult", "Error", "calc",
-           "calculators", "version", "data_path"]
+           "calculators", "version", "data_path", "sweep", "optimize", "SweepResult",
+           "OptimizeResult", "EvaluationResult", "CalibrateResult", "CompareResult",
+           "DiffResult"]
 
 # SI conversions at the edge, as camboost/units.h has them
 _BAR = 1e5
@@ -420,3 +422,505 @@ def calc(name, design=None, **inputs):
     check(lib.cb_calc_run(c, ins.ptr, design.addr if design is not None else None, res.ptr,
                           err.ptr), err)
     return _native.record_to_dict(table, res.addr, Result)
+
+
+# ---- the design studies: duty evaluation, sweep, optimize, calibrate, compare, diff ------
+
+def _records(table, addr, n):
+    return _native.records_to_dicts(_native.table_find(table), addr, n, Result)
+
+
+def _flat(taddr, rec):
+    """One record's scalar fields under their CSV names (a sweep.csv or
+    history.csv row), in the table's order."""
+    row = Result()
+    for faddr, f in _native.table_fields(taddr):
+        if f.type in (_native.CB_FIELD_OBJECT, _native.CB_FIELD_ARRAY):
+            continue
+        row[_native._text(f.name)] = _native._field_value(taddr, faddr, f, rec)
+    return row
+
+
+def _columns(rows, name, known):
+    if name not in known:
+        raise KeyError("no column '%s' (known: %s)" % (name, ", ".join(known)))
+    return _as_array([r[name] for r in rows])
+
+
+def _design_at(addr):
+    d = Design()
+    ctypes.memmove(d._rec.buf, addr, len(d._rec.buf))
+    return d
+
+
+def _to_result(v):
+    if isinstance(v, dict):
+        return Result((k, _to_result(x)) for k, x in v.items())
+    if isinstance(v, list):
+        return [_to_result(x) for x in v]
+    return v
+
+
+def _read_csv(path):
+    """Rows of a CSV file the library wrote: numbers as floats, empty as None."""
+    import csv
+
+    def num(v):
+        if v == "":
+            return None
+        try:
+            return int(v)
+        except ValueError:
+            pass
+        try:
+            return float(v)
+        except ValueError:
+            return v
+
+    with open(path, newline="") as f:
+        return [Result((k, num(v)) for k, v in row.items()) for row in csv.DictReader(f)]
+
+
+class _Output:
+    """An output directory for one run: locked (cb_output_lock, as the CLI
+    locks it), the writer options and the report of what was written."""
+
+    def __init__(self, directory, plots=True, hdf5=False):
+        self.dir = str(directory)
+        if not self.dir:
+            raise Error("output_dir: an empty directory name", status=_native.CB_ERR_INPUT,
+                        param="output_dir")
+        self.lock = Record("cb_dir_lock")
+        self.lock.set("slot", -1)
+        err = new_error()
+        check(lib.cb_output_lock(self.dir.encode(), self.lock.ptr, err.ptr), err)
+        self.options = Record("cb_write_options")
+        lib.cb_write_options_default(self.options.ptr)
+        self.options.set("plots", 1 if plots else 0)
+        self.options.set("hdf5", 1 if hdf5 else 0)
+        self.report = Record("cb_write_report")
+
+    def path(self, name):
+        buf = ctypes.create_string_buffer(4200)
+        err = new_error()
+        check(lib.cb_path_join(buf, len(buf), self.dir.encode(), name.encode(), err.ptr), err)
+        return buf.value.decode()
+
+    def write(self, writer, rec):
+        """writer(record, dir, options, report, err): the files written, as
+        the CLI's --json lists them (DIR/NAME)."""
+        err = new_error()
+        check(writer(rec.ptr, self.dir.encode(), self.options.ptr, self.report.ptr, err.ptr), err)
+        return self.files()
+
+    def files(self):
+        return ["%s/%s" % (self.dir, self.report.get("files", k))
+                for k in range(self.report.get("nfiles"))]
+
+    @property
+    def warning(self):
+        return self.report.get("warning") or None
+
+    def close(self):
+        lib.cb_output_unlock(self.lock.ptr)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def _maybe_output(output_dir, plots=True, hdf5=False):
+    if output_dir is None:
+        import contextlib
+        return contextlib.nullcontext(None)
+    return _Output(output_dir, plots, hdf5)
+
+
+def _duty(design, duty):
+    """A cb_duty: None the design's default duty (cb_duty_default), a path
+    a study file's [duty] / [duty-NAME] sections (cb_duty_load), or a list
+    of points, each a dict with p1_bar, q1_lpm and optionally p3_bar
+    (20), temp_c (50), weight (1), name."""
+    rec = Record("cb_duty")
+    if duty is None:
+        lib.cb_duty_default(rec.ptr, design.addr)
+        return rec
+    if isinstance(duty, (str, bytes)) or hasattr(duty, "__fspath__"):
+        err = new_error()
+        check(lib.cb_duty_load(str(duty).encode(), rec.ptr, err.ptr), err)
+        return rec
+    points = list(duty)
+    if len(points) > rec.count("point"):
+        raise Error("duty: %d points, at most %d" % (len(points), rec.count("point")),
+                    status=_native.CB_ERR_INPUT, param="duty")
+    size = _native.sizeof("cb_duty_point")
+    for k, pt in enumerate(points):
+        unknown = set(pt) - {"name", "p1_bar", "q1_lpm", "p3_bar", "temp_c", "weight"}
+        if unknown:
+            raise Error("duty point %d: unknown key %s (p1_bar, q1_lpm, p3_bar, temp_c, weight, "
+                        "name)" % (k + 1, ", ".join(sorted(unknown))),
+                        status=_native.CB_ERR_INPUT, param="duty." + sorted(unknown)[0])
+        for key in ("p1_bar", "q1_lpm"):
+            if key not in pt:
+                raise Error("duty point %d: %s is required" % (k + 1, key),
+                            status=_native.CB_ERR_INPUT, param="duty." + key)
+        v = _native.View("cb_duty_point", rec.at("point") + k * size)
+        v.set_text("name", str(pt.get("name", k + 1)))
+        v.set("p1", float(pt["p1_bar"]) * _BAR)
+        v.set("q1", float(pt["q1_lpm"]) * _LPM)
+        v.set("p3", float(pt.get("p3_bar", 20.0)) * _BAR)
+        v.set("temp", float(pt.get("temp_c", 50.0)) + _ZERO_C)
+        v.set("weight", float(pt.get("weight", 1.0)))
+    rec.set("n", len(points))
+    err = new_error()
+    check(lib.cb_duty_check(rec.ptr, err.ptr), err)
+    return rec
+
+
+class EvaluationResult(Result):
+    """A design over its duty (cb_design_evaluate): a Result with the keys
+    of the "evaluation" table (a sweep row's metrics, an optimiser
+    candidate's), and `duty` (the duty points, "duty_point" table) and
+    `points` (the solved duty points, each a Result as Design.point gives)."""
+
+
+def _evaluate(design, duty=None, step_deg=1.0):
+    """The design over a duty cycle (cb_design_evaluate): duty None the
+    design's default duty (its rated point and two part loads), a path
+    the [duty] / [duty-NAME] sections of a study file, or a list of
+    dicts (p1_bar, q1_lpm; p3_bar, temp_c, weight, name optional). An
+    EvaluationResult: the "evaluation" table's keys (the metrics of a
+    sweep row), with duty and the solved points."""
+    d = _duty(design, duty)
+    e = Record("cb_evaluation")
+    err = new_error()
+    check(lib.cb_design_evaluate(design.addr, d.ptr, float(step_deg) * _DEG, e.ptr, err.ptr), err)
+    res = EvaluationResult(_native.record_to_dict(_native.table_find("evaluation"), e.addr, Result))
+    res.duty = _records("duty_point", d.at("point"), d.get("n"))
+    res.points = [_native.record_to_dict(_native.table_find("point"),
+                                         e.at("point") + k * _native.sizeof("cb_point"), Result)
+                  for k in range(e.get("points"))]
+    return res
+
+
+class SweepResult:
+    """A sweep (cb_sweep_run), as `camboost sweep`. rows: one Result per
+    design in index order with sweep.csv's columns (index, the varied keys
+    in their units, the "evaluation" fields); keys: the varied keys;
+    best_index, best: the best design by duty-weighted efficiency
+    (cb_sweep_best; None when no design is ok); counts: designs,
+    feasible, ok, no_solution, infeasible, resumed, ranks; sensitivity:
+    the first-order indices ("sweep_sensitivity" rows); summary: sweep
+    --json's object (without "files"); with output_dir: files (the CLI's
+    files: sweep.csv, effects.csv, sensitivity.csv, pictures), effects
+    (effects.csv's rows) and plots_note. column(name): a sweep.csv column
+    over the designs (numpy with numpy)."""
+
+    def __init__(self, r):
+        self.summary = _to_result(_native.json_of(lib.cb_sweep_summary_add, r.ptr))
+        n, nk = r.get("n"), r.get("nkeys")
+        self.keys = [r.get("key", k) for k in range(nk)]
+        values = r.get("values")
+        dbl = ctypes.sizeof(ctypes.c_double)
+        et = _native.table_find("evaluation")
+        self.rows = []
+        for i in range(n):
+            row = Result(index=i)
+            for k, key in enumerate(self.keys):
+                row[key] = ctypes.c_double.from_address(values + dbl * (i * nk + k)).value
+            row.update(_flat(et, lib.cb_sweep_evaluation(r.ptr, i)))
+            self.rows.append(row)
+        best = lib.cb_sweep_best(r.ptr)
+        self.best_index = best if best >= 0 else None
+        self.best = self.rows[best] if best >= 0 else None
+        self.counts = Result((k, self.summary[k]) for k in
+                             ("designs", "feasible", "ok", "no_solution", "infeasible", "resumed",
+                              "ranks"))
+        self.sensitivity = self.summary.get("sensitivity", [])
+        self.files = []
+        self.effects = None
+        self.plots_note = None
+
+    @property
+    def columns(self):
+        return list(self.rows[0]) if self.rows else ["index"] + self.keys
+
+    def column(self, name):
+        """Column `name` of sweep.csv over the designs."""
+        return _columns(self.rows, name, self.columns)
+
+    def __len__(self):
+        return len(self.rows)
+
+
+def sweep(study_path, threads=0, output_dir=None, resume=False, plots=True, hdf5=False):
+    """A design of experiments over design keys, each design evaluated over
+    its duty (cb_sweep_load + cb_sweep_run), as `camboost sweep -c FILE`:
+    threads 0 one per core (the rows do not depend on it); with output_dir
+    the CLI's files there (cb_sweep_write) and a resumable journal
+    DIR/sweep.journal while running; resume=True goes on from it."""
+    s = Record("cb_sweep_settings")
+    lib.cb_sweep_settings_default(s.ptr)
+    err = new_error()
+    check(lib.cb_sweep_load(str(study_path).encode(), s.ptr, err.ptr), err)
+    s.set("threads", int(threads))
+    if resume and output_dir is None:
+        raise Error("sweep: resume needs output_dir, the directory of the journal "
+                    "(sweep.journal)", status=_native.CB_ERR_INPUT, param="output_dir")
+    s.set("resume", 1 if resume else 0)
+    with _maybe_output(output_dir, plots, hdf5) as out:
+        if out is not None:
+            s.set_text("journal", out.path("sweep.journal"))
+        r = Record("cb_sweep_result")
+        err = new_error()
+        check(lib.cb_sweep_run(s.ptr, r.ptr, err.ptr), err)
+        try:
+            res = SweepResult(r)
+            if out is not None:
+                res.files = out.write(lib.cb_sweep_write, r)
+                res.plots_note = out.warning
+                res.effects = _read_csv(out.path("effects.csv"))
+        finally:
+            lib.cb_sweep_free(r.ptr)
+    return res
+
+
+class OptimizeResult(Result):
+    """An optimisation (cb_optimize_run), as `camboost optimize`: a Result
+    with the keys of optimize --json (objective, reference_value,
+    best_value, best_design: the INI path when written, duty_points,
+    constraints, evaluations, free, reference, best, pareto, ...), and
+    design (the best design as a Design, None when none is feasible),
+    history (one Result per evaluation: history.csv's columns) and files
+    (with output_dir). column(name): a history.csv column."""
+
+    def column(self, name):
+        return _columns(self.history, name, list(self.history[0]) if self.history else [])
+
+
+def _optimize_result(r, best_path):
+    res = OptimizeResult(_native.record_to_dict(_native.table_find("optimize_summary"), r.addr,
+                                                Result))
+    res["best_design"] = best_path if r.get("found") else None
+    res["duty_points"] = _records("duty_point", r.at("settings.duty.point"),
+                                  r.get("settings.duty.n"))
+    res["constraints"] = _records("optimize_constraint", r.at("constraints"),
+                                  r.get("nconstraints"))
+    # the free keys' table is made by the library's JSON writer (reference
+    # and best values read from the designs): taken from it
+    res["free"] = _to_result(_native.json_of(lib.cb_optimize_json_add, r.ptr, None)["free"])
+    et = _native.table_find("evaluation")
+    res["reference"] = _native.record_to_dict(et, r.at("reference"), Result)
+    if r.get("found"):
+        res["best"] = _native.record_to_dict(et, r.at("best_eval"), Result)
+    if r.get("npareto") > 0:
+        res["pareto"] = _records("optimize_pareto", r.at("pareto"), r.get("npareto"))
+    res.design = _design_at(r.at("best")) if r.get("found") else None
+    # history.csv: the choice then the free keys' values after `combo`
+    rsize = _native.sizeof("cb_param_range")
+    names = [_native.View("cb_param_range", r.at("settings.choice") + q * rsize).get("name")
+             for q in range(r.get("settings.nchoices"))]
+    names += [_native.View("cb_param_range", r.at("settings.free") + q * rsize).get("name")
+              for q in range(r.get("settings.nfree"))]
+    nch = r.get("settings.nchoices")
+    ht = _native.table_find("optimize_history")
+    esize = _native.table_at(ht).record_size
+    res.history = []
+    for i in range(r.get("nhistory")):
+        addr = r.get("history") + i * esize
+        ev = _native.View("cb_optimize_eval", addr)
+        row = Result()
+        for key, value in _flat(ht, addr).items():
+            row[key] = value
+            if key == "combo":
+                for q, name in enumerate(names):
+                    row[name] = ev.get("choice", q) if q < nch else ev.get("x", q - nch)
+        res.history.append(row)
+    res.files = []
+    return res
+
+
+def optimize(study_path, output_dir=None, threads=0, plots=True, p1=None, q1=None):
+    """Optimise a design over its duty (cb_optimize_load + cb_optimize_run)
+    as `camboost optimize -c FILE`; with output_dir the CLI's files there
+    (best.ini, history.csv, ..., compare/ with the side-by-side maps on the
+    grid p1 = (from_bar, to_bar, n), q1 = (from_lpm, to_lpm, n), default
+    the map's, on `threads` threads). A run without a feasible design is a
+    result (found False, message says why), not an Error."""
+    s = Record("cb_optimize_settings")
+    s.set("threads", int(threads))
+    for axis, grid, scale in (("map_p1", p1, _BAR), ("map_q1", q1, _LPM)):
+        if grid is not None:
+            lo, hi, n = grid
+            s.set(axis + ".from", float(lo) * scale)
+            s.set(axis + ".to", float(hi) * scale)
+            s.set(axis + ".n", int(n))
+    err = new_error()
+    check(lib.cb_optimize_load(str(study_path).encode(), s.ptr, err.ptr), err)
+    with _maybe_output(output_dir, plots) as out:
+        r = Record("cb_optimize_result")
+        err = new_error()
+        check(lib.cb_optimize_run(s.ptr, r.ptr, err.ptr), err)
+        try:
+            files = out.write(lib.cb_optimize_write, r) if out is not None else []
+            res = _optimize_result(r, out.path("best.ini") if out is not None else None)
+            res.files = files
+        finally:
+            lib.cb_optimize_free(r.ptr)
+    return res
+
+
+class CalibrateResult(Result):
+    """A calibration (cb_calibrate_run), as `camboost calibrate`: a Result
+    with the keys of calibrate --json (fitted {"SECTION.KEY": {value,
+    std_error, initial, unit, min, max, at_bound}}, status, cost_before,
+    cost_after, table1, correlation, loo, ...; calibrated_design when
+    written), and estimates {"SECTION.KEY": (value, std_error)}, design
+    (the calibrated Design) and files (with output_dir)."""
+
+
+_LOO = {"refit": 0, "linear": 1, "none": 2}  # cb_calibrate_loo_mode
+
+
+def _calibrate(design, measured_csv, fit, output_dir=None, loo="refit", max_iterations=50,
+               step_deg=1.0, threads=0, skip_bad=False, plots=True):
+    """Fit design keys to bench data (cb_calibrate_run), as `camboost
+    calibrate --measured FILE --fit KEYS`: fit a list of "SECTION.KEY"
+    names (or one comma-separated text); loo "refit", "linear" or
+    "none"; with output_dir the CLI's files there. A CalibrateResult
+    (fitted, estimates, statistics, the calibrated design)."""
+    if loo not in _LOO:
+        raise Error("calibrate: loo '%s' is not refit, linear or none" % loo,
+                    status=_native.CB_ERR_INPUT, param="calibrate.loo")
+    s = Record("cb_calibrate_settings")
+    lib.cb_calibrate_settings_default(s.ptr)
+    fit_text = fit if isinstance(fit, str) else ",".join(fit)
+    measured = ctypes.create_string_buffer(str(measured_csv).encode())
+    fits = ctypes.create_string_buffer(fit_text.encode())
+    s.set("measured", ctypes.addressof(measured))
+    s.set("fit", ctypes.addressof(fits))
+    s.set("loo", _LOO[loo])
+    s.set("max_iterations", int(max_iterations))
+    s.set("step", float(step_deg) * _DEG)
+    s.set("threads", int(threads))
+    s.set("skip_bad", 1 if skip_bad else 0)
+    r = Record("cb_calibrate")
+    err = new_error()
+    check(lib.cb_calibrate_run(design.addr, s.ptr, r.ptr, err.ptr), err)
+    try:
+        pt = _native.table_find("calibrate_param")
+        psize = _native.table_at(pt).record_size
+        fitted = Result()
+        for i in range(r.get("nparams")):
+            addr = r.get("params") + i * psize
+            # the key of `fitted` is the CSV's name column (not in the JSON record)
+            fitted[_flat(pt, addr)["name"]] = _native.record_to_dict(pt, addr, Result)
+        res = CalibrateResult(fitted=fitted)
+        res.update(_native.record_to_dict(_native.table_find("calibrate"), r.addr, Result))
+        res.estimates = {k: (v["value"], v["std_error"]) for k, v in fitted.items()}
+        res.design = _design_at(r.at("design"))
+        res.files = []
+        with _maybe_output(output_dir, plots) as out:
+            if out is not None:
+                res.files = out.write(lib.cb_calibrate_write, r)
+                res["calibrated_design"] = out.path("calibrated.ini")
+    finally:
+        lib.cb_calibrate_free(r.ptr)
+    return res
+
+
+class CompareResult(Result):
+    """A bench comparison (cb_compare_study), as `camboost compare`: a
+    Result with the keys of compare --json (table 1: pressure_error_pct,
+    flow_error_pct; points: every bench point, "compare_point" rows;
+    skipped), rows (= points) and files (with output_dir)."""
+
+
+def _compare(design, measured_csv, output_dir=None, skip_bad=False, step_deg=1.0, threads=0,
+             lossless=False, plots=True):
+    """Simulate every bench point of measured_csv at its measured inputs
+    and compare (eq. 15, table 1; cb_compare_study), as `camboost
+    compare --measured FILE`; with output_dir compare.csv and the
+    pictures of figs. 19-20 there. A CompareResult."""
+    m = design.model(step_deg)
+    s = Record("cb_compare_settings")
+    lib.cb_compare_settings_default(s.ptr)
+    measured = ctypes.create_string_buffer(str(measured_csv).encode())
+    s.set("measured", ctypes.addressof(measured))
+    s.set("skip_bad", 1 if skip_bad else 0)
+    s.set("threads", int(threads))
+    if lossless:
+        s.set("losses", 0)
+    r = Record("cb_compare")
+    err = new_error()
+    check(lib.cb_compare_study(m.ptr, s.ptr, None, r.ptr, err.ptr), err)
+    try:
+        res = CompareResult(_native.record_to_dict(_native.table_find("compare"), r.addr, Result))
+        res.rows = res["points"]
+        res.files = []
+        with _maybe_output(output_dir, plots) as out:
+            if out is not None:
+                res.files = out.write(lib.cb_compare_write, r)
+    finally:
+        lib.cb_compare_free(r.ptr)
+    return res
+
+
+class DiffResult(Result):
+    """Two designs compared (cb_diff_run), as `camboost diff A B --json`:
+    a Result with params (the differing keys: param, unit, a, b as the
+    design files hold them), designs {"a", "b"} (the key numbers side by
+    side, "diff_design" table) and, with maps, map (the efficiency
+    difference B - A over the grid, "diff_summary"); cells (with maps: one
+    Result per grid point, diff_map.csv's rows) and files (with
+    output_dir)."""
+
+
+def _diff(a, b, output_dir=None, maps=None, p1=None, q1=None, threads=0, step_deg=1.0,
+          plots=True):
+    """Compare this design (A) with `other` (B) (cb_diff_run), as
+    `camboost diff A B`: maps (default: when output_dir is given) on
+    the grid p1 = (from_bar, to_bar, n), q1 = (from_lpm, to_lpm, n);
+    with output_dir the CLI's files there. A DiffResult."""
+    if not isinstance(b, Design):
+        raise Error("diff: the other design is not a camboost.Design", status=_native.CB_ERR_INPUT,
+                    param="other")
+    s = Record("cb_diff_settings")
+    lib.cb_diff_settings_default(s.ptr)
+    maps = output_dir is not None if maps is None else bool(maps)
+    s.set("maps", 1 if maps else 0)
+    for axis, grid, scale in (("map.p1", p1, _BAR), ("map.q1", q1, _LPM)):
+        if grid is not None:
+            lo, hi, n = grid
+            s.set(axis + ".from", float(lo) * scale)
+            s.set(axis + ".to", float(hi) * scale)
+            s.set(axis + ".n", int(n))
+    s.set("map.threads", int(threads))
+    s.set("step", float(step_deg) * _DEG)
+    r = Record("cb_diff")
+    err = new_error()
+    check(lib.cb_diff_run(a.addr, b.addr, s.ptr, r.ptr, err.ptr), err)
+    try:
+        dsize = _native.table_at(_native.table_find("diff_design")).record_size
+        res = DiffResult(params=_records("diff_param", r.get("params"), r.get("nparams")))
+        res["designs"] = Result(a=_records("diff_design", r.at("design"), 1)[0],
+                                b=_records("diff_design", r.at("design") + dsize, 1)[0])
+        res.cells = []
+        if r.get("has_maps"):
+            res["map"] = _native.record_to_dict(_native.table_find("diff_summary"), r.addr, Result)
+            res.cells = _records("diff_map", r.get("cells"), r.get("ncells"))
+        res.files = []
+        with _maybe_output(output_dir, plots) as out:
+            if out is not None:
+                res.files = out.write(lib.cb_diff_write, r)
+    finally:
+        lib.cb_diff_free(r.ptr)
+    return res
+
+
+Design.evaluate = _evaluate
+Design.calibrate = _calibrate
+Design.compare = _compare
+Design.diff = _diff

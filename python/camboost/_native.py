@@ -106,6 +106,45 @@ _PROTOTYPES = {
     "cb_field_value": (_D, [_P, _P, _P]),
     "cb_field_text": (_S, [_P, _P, _P]),
     "cb_data_path": (_I, [_S, _P, _Z, _P]),
+    # the design studies (camboost/duty.h, sweep.h, optimize.h, calibrate.h,
+    # compare.h, diff.h) and their writers (output.h)
+    "cb_write_options_default": (None, [_P]),
+    "cb_output_lock": (_I, [_S, _P, _P]),
+    "cb_output_unlock": (None, [_P]),
+    "cb_path_join": (_I, [_P, _Z, _S, _S, _P]),
+    "cb_json_new": (_P, []),
+    "cb_json_free": (None, [_P]),
+    "cb_json_dumps": (_P, [_P]),
+    "cb_duty_default": (None, [_P, _P]),
+    "cb_duty_load": (_I, [_S, _P, _P]),
+    "cb_duty_check": (_I, [_P, _P]),
+    "cb_design_evaluate": (_I, [_P, _P, _D, _P, _P]),
+    "cb_sweep_settings_default": (None, [_P]),
+    "cb_sweep_load": (_I, [_S, _P, _P]),
+    "cb_sweep_run": (_I, [_P, _P, _P]),
+    "cb_sweep_free": (None, [_P]),
+    "cb_sweep_evaluation": (_P, [_P, _Z]),
+    "cb_sweep_best": (ctypes.c_long, [_P]),
+    "cb_sweep_write": (_I, [_P, _S, _P, _P, _P]),
+    "cb_sweep_summary_add": (_I, [_P, _P, _P]),
+    "cb_optimize_settings_default": (None, [_P]),
+    "cb_optimize_load": (_I, [_S, _P, _P]),
+    "cb_optimize_run": (_I, [_P, _P, _P]),
+    "cb_optimize_free": (None, [_P]),
+    "cb_optimize_write": (_I, [_P, _S, _P, _P, _P]),
+    "cb_optimize_json_add": (_I, [_P, _P, _S, _P]),
+    "cb_calibrate_settings_default": (None, [_P]),
+    "cb_calibrate_run": (_I, [_P, _P, _P, _P]),
+    "cb_calibrate_free": (None, [_P]),
+    "cb_calibrate_write": (_I, [_P, _S, _P, _P, _P]),
+    "cb_compare_settings_default": (None, [_P]),
+    "cb_compare_study": (_I, [_P, _P, _P, _P, _P]),
+    "cb_compare_free": (None, [_P]),
+    "cb_compare_write": (_I, [_P, _S, _P, _P, _P]),
+    "cb_diff_settings_default": (None, [_P]),
+    "cb_diff_run": (_I, [_P, _P, _P, _P, _P]),
+    "cb_diff_free": (None, [_P]),
+    "cb_diff_write": (_I, [_P, _S, _P, _P, _P]),
 }
 
 for _name, (_res, _args) in _PROTOTYPES.items():
@@ -169,10 +208,28 @@ class Record:
         return ct.from_address(self.addr + off + index * ctypes.sizeof(ct))
 
     def get(self, name, index=0):
+        """A member's value; for a char array its text, and for an array of
+        strings (abi.h) string `index`."""
         off, kind, cnt = member(self.type, name)
         if kind == "c":
-            return _text(ctypes.string_at(self.addr + off, cnt).split(b"\0", 1)[0])
+            return _text(ctypes.string_at(self.addr + off + index * cnt, cnt).split(b"\0", 1)[0])
+        if kind == "s":
+            raise TypeError("%s.%s is a struct (use at)" % (self.type, name))
         return self._scalar(name, index).value
+
+    def at(self, name):
+        """The address of a member (an embedded struct, the first of an array)."""
+        return self.addr + member(self.type, name)[0]
+
+    def set_text(self, name, text):
+        off, kind, cnt = member(self.type, name)
+        if kind != "c":
+            raise TypeError("%s.%s is not text" % (self.type, name))
+        raw = text.encode()
+        if len(raw) >= cnt:
+            raise Error("%s: '%s' is longer than %d bytes" % (name, text, cnt - 1),
+                        status=CB_ERR_INPUT, param=name)
+        ctypes.memmove(self.addr + off, raw + b"\0", len(raw) + 1)
 
     def set(self, name, value):
         self._scalar(name).value = value
@@ -182,6 +239,16 @@ class Record:
 
     def count(self, name):
         return member(self.type, name)[2]
+
+
+class View(Record):
+    """A struct of the library at an address it owns (an element of one of
+    its arrays, a member of a record): read and written in place."""
+
+    def __init__(self, type_name, addr):  # pylint: disable=super-init-not-called
+        self.type = type_name
+        self.buf = None
+        self.ptr = ctypes.c_void_p(addr)
 
 
 # ---- errors ------------------------------------------------------------------------
@@ -322,6 +389,38 @@ def record_to_dict(taddr, rec, cls=dict):
         key = _text(f.json_key or f.name)
         target[key] = _field_value(taddr, faddr, f, rec, cls)
     return out
+
+
+def records_to_dicts(taddr, records, n, cls=dict):
+    """n records from address `records`, stepping by the table's record size."""
+    step = table_at(taddr).record_size
+    return [record_to_dict(taddr, records + k * step, cls) for k in range(n if records else 0)]
+
+
+_libc = ctypes.CDLL(None)
+_libc.free.argtypes = [_P]
+_libc.free.restype = None
+
+
+def json_of(add, *args):
+    """The JSON a library builder (cb_X_json_add, cb_X_summary_add) makes,
+    as Python values: the text the CLI's --json prints, parsed."""
+    import json
+    j = lib.cb_json_new()
+    if not j:
+        raise MemoryError("cb_json_new")
+    try:
+        err = new_error()
+        check(add(j, *args, err.ptr), err)
+        text = lib.cb_json_dumps(j)
+        if not text:
+            raise MemoryError("cb_json_dumps")
+        try:
+            return json.loads(ctypes.string_at(text).decode())
+        finally:
+            _libc.free(text)
+    finally:
+        lib.cb_json_free(j)
 
 
 def table_columns(taddr, records, n):
