@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The Python package (python/camboost) over the build tree's shared library:
 # python/tests/test_camboost.py (its values against the CLI's --json, design
-# keys, errors, calculators, the README example) and test_numpy.py (results
-# as numpy arrays), run twice: with python3 and numpy hidden (the standard
+# keys, errors, calculators, the README example), test_studies.py (sweep,
+# optimize, evaluate, calibrate, compare, diff against the CLI's --json and
+# files) and test_numpy.py (results as numpy arrays), run twice: with python3 and numpy hidden (the standard
 # library only: columns are lists), and with an interpreter that has numpy
 # (/usr/bin/python3 first; the numpy part is skipped, said so, when none
 # has it); then the package as installed into a temporary prefix, finding
@@ -37,7 +38,7 @@ unittests() {
     while [ $# -gt 0 ] && [ "${1#*=}" = "$1" ]; do path=$path$1:; shift; done
     if ! (cd "$TMP" && env CAMBOOST_LIB="$LIB" CAMBOOST_CLI="$BIN" CAMBOOST_SOURCE="$SRC" \
             PYTHONPATH="$path$SRC/python/tests:$SRC/python" PYTHONDONTWRITEBYTECODE=1 "$@" \
-            "$py" -m unittest -v test_camboost test_numpy) >"$TMP/unittest-$name.log" 2>&1; then
+            "$py" -m unittest -v test_camboost test_studies test_numpy) >"$TMP/unittest-$name.log" 2>&1; then
         note "python/tests with $py ($name) failed:"
         cat "$TMP/unittest-$name.log" >&2
         ok=0
