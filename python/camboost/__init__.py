@@ -7,13 +7,28 @@
     m = d.map(p1=(50, 400, 15), q1=(2, 80, 15))
     print(m.best.efficiency, m.best.p1_bar)
 
+The design studies, as the CLI's commands run them:
+
+    s = camboost.sweep("examples/sweep.ini", threads=0, output_dir="out/sweep")
+    s.rows, s.best, s.counts, s.sensitivity, s.column("efficiency")
+    o = camboost.optimize("examples/optimize.ini")   # o.best_value, o.design, o.history
+    e = d.evaluate()                         # over its default duty, a study file's, a list
+    c = d.compare("bench.csv")               # table 1, points
+    f = d.calibrate("bench.csv", ["friction.roller_bushing_scale"])  # f.estimates, f.design
+    x = d.diff(camboost.Design.load("other.ini"))  # params, designs.a / .b
+
+Every number comes from the library: the package parses the arguments,
+calls the study and reads its records through the field tables; with
+output_dir the library writes the command's files.
+
 Results carry the names of the CLI's JSON output (`camboost point --json`),
 taken from the library's field tables; values are in the units the names
 carry. Library errors raise camboost.Error (message, param, value, min,
 max). The shared library is found through CAMBOOST_LIB, else beside the
 installed package (PREFIX/lib*/libcamboost.so.0), else in the source tree's
 build directory. Standard library only; with numpy importable, columns
-(MapResult.column, RippleResult.samples) are numpy arrays.
+(MapResult.column, RippleResult.samples, SweepResult.column,
+OptimizeResult.column) are numpy arrays.
 """
 
 import ctypes

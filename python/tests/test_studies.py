@@ -9,6 +9,8 @@ sweep, an optimisation of a few dozen evaluations, 6 bench points, models
 at 2 degrees) so that the whole file runs in a few seconds.
 """
 
+import contextlib
+import io
 import json
 import os
 import random
@@ -95,7 +97,14 @@ class SweepTest(StudyCase):
         self.assertEqual(r.counts.ok + r.counts.no_solution + r.counts.infeasible, len(r))
         for row in r.rows:  # an infeasible design keeps its row and says why
             self.assertEqual(row["reason"] is not None, row["status"] != "ok")
-        self.assertEqual(len(r.column("efficiency")), len(r))
+        eta = r.column("efficiency")  # numpy with numpy (nan: no value), else a list (None)
+        self.assertEqual(len(eta), len(r))
+        for row, v in zip(r.rows, eta):
+            if row["efficiency"] is None:
+                self.assertTrue(v is None or v != v)
+            else:
+                self.assertEqual(v, row["efficiency"])
+        self.assertIsInstance(eta, list if camboost._np is None else camboost._np.ndarray)
         self.assertEqual(r.keys, ["cam.stroke_mm", "piston.head_diameter_mm",
                                   "piston.foot_diameter_mm", "machine.pistons"])
         self.assertTrue(r.effects and set(r.effects[0]) >= {"key", "metric", "bin", "mean"})
@@ -294,6 +303,41 @@ class DiffTest(StudyCase):
         with self.assertRaises(camboost.Error) as cm:
             camboost.Design.reference().diff(self.five)
         self.assertEqual(cm.exception.param, "other")
+
+
+class ReadmeStudiesTest(StudyCase):
+    def test_readme_studies_example(self):
+        """The README's second Python block (the studies) runs, in a scratch
+        directory holding examples/ (optimize.ini with small budgets), and
+        prints the CLI's numbers."""
+        with open(os.path.join(SOURCE, "README.md"), encoding="utf-8") as f:
+            text = f.read()
+        section = re.search(r"(?ms)^## Python\n(.*?)(?=^## )", text).group(1)
+        blocks = re.findall(r"(?ms)^```python\n(.*?)^```", section)
+        self.assertGreaterEqual(len(blocks), 2, "README.md's Python section: no studies example")
+        os.makedirs(self.path("examples"))
+        for name in ("sweep.ini", "bench_example.csv"):
+            shutil.copy(os.path.join(SOURCE, "examples", name), self.path("examples"))
+        shrunk("examples/optimize.ini", self.path("examples/optimize.ini"),
+               [(r"^budget_global = 200", "budget_global = 10"),
+                (r"^budget_local = 100", "budget_local = 5"),
+                (r"^pareto = mass", "pareto = none")])
+        here = os.getcwd()
+        out = io.StringIO()
+        try:
+            os.chdir(self.tmp)
+            with contextlib.redirect_stdout(out):
+                exec(compile(blocks[1], "README.md", "exec"), {})
+            want = cli_json("sweep", "-c", "examples/sweep.ini", "-o", "cli-sweep", "--json",
+                            "--quiet", "--no-plots")
+        finally:
+            os.chdir(here)
+        printed = out.getvalue()
+        self.assertIn("%d of %d designs ok; best #%d: efficiency %.3f"
+                      % (want["ok"], want["designs"], want["best"]["index"],
+                         want["best_evaluation"]["efficiency"]), printed)
+        self.assertTrue(os.path.exists(self.path("best.ini")))
+        self.assertTrue(os.path.exists(self.path("out/sweep/sweep.csv")))
 
 
 if __name__ == "__main__":
