@@ -607,8 +607,10 @@ static cb_status unknown_key(const char *section, const char *key, cb_error *err
                 snprintf(hint, sizeof hint, ": did you mean '%s' in [%s]?", key, table[i].section);
     }
     list_keys(section, list, sizeof list);
-    return cb_error_set(err, CB_ERR_UNKNOWN_KEY, "unknown key '%s' in [%s]%s (keys: %s)", key,
-                        section, hint, list);
+    char name[2 * CB_PARAM_NAME_MAX];
+    snprintf(name, sizeof name, "%s.%s", section, key);
+    return cb_error_set_param(err, CB_ERR_UNKNOWN_KEY, name, "unknown key '%s' in [%s]%s (keys: %s)",
+                              key, section, hint, list);
 }
 
 const cb_param_def *cb_param_def_lookup(const char *name, cb_error *err)

@@ -400,6 +400,10 @@ static void design_set_rejects_each_class_and_leaves_the_design(void **state)
         assert_int_equal(cb_design_set_text(&d, cases[i].name, cases[i].value, &err),
                          cases[i].status);
         assert_contains(err.message, cases[i].message);
+        /* a key that is not in the table is still named, for a front-end
+         * that points at it (the Python package's Error.param) */
+        if (cases[i].status == CB_ERR_UNKNOWN_KEY && strcmp(cases[i].name, "piston.x") == 0)
+            assert_string_equal(err.param, "piston.x");
         assert_memory_equal(&d, &ref, sizeof d);
     }
     /* set does not validate: geometry is checked by cb_design_validate */
