@@ -77,6 +77,10 @@ typedef struct sim_model {
     double hold[4];    /* held values */
     double load_area;  /* m2 (orifice load) */
     double w_floor;    /* rad/s: below it the rotor has stalled */
+    double w_rest;     /* rad/s: a rotor at exactly omega = 0 meets its
+                          piston friction as at this speed (forward, at
+                          the boundary coefficient: the breakaway); 0 for
+                          the periodic state, which never is at rest */
     /* symmetry: after `shift` of block angle piston i stands where piston
      * perm[i] stood (shift = period / N_P when the pistons' lobe phases are
      * evenly spaced, else the period, perm the identity) */
@@ -115,6 +119,13 @@ void sim_teardown(sim_model *sm);
  * piston locks under load. `out` may be NULL. */
 int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
             double *acc, sim_out *out);
+
+/* The same divided by wd = d(independent variable)/dt: omega gives
+ * d/dtheta (what sim_rhs passes), 1 gives d/dt, defined at any speed
+ * (omega = 0 included: the transients, simulate_time.c); no speed floor.
+ * The accumulators are divided the same way. */
+int sim_rhs_core(const sim_model *sm, double theta, const double *y, double wd, double *dy,
+                double *acc, sim_out *out);
 
 /* Valve of chamber c of piston i at lobe phase psi. */
 void sim_valve_at(const sim_model *sm, int c, double psi, int *port,

@@ -1,6 +1,7 @@
-/* camboost: right-hand side of the chamber-resolved model, d/dtheta of
- * the state at block angle theta (simulate_impl.h; the equations are in
- * camboost/simulate.h).
+/* camboost: right-hand side of the chamber-resolved model, d/dt of the
+ * state at block angle theta divided by `wd` (omega: d/dtheta for the
+ * periodic state; 1: d/dt for the transients) (simulate_impl.h; the
+ * equations are in camboost/simulate.h).
  *
  * Energy bookkeeping (what the accumulators integrate, and why it closes).
  * Multiply every node's continuity equation V/K dp/dt = sum Q_in - dV/dt
@@ -89,6 +90,13 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
     const double w = y[sm->iw];
     if (!(w > sm->w_floor) || !isfinite(w))
         return 1; /* a trial state of the corrector, or a stall */
+    return sim_rhs_core(sm, theta, y, w, dy, acc, out);
+}
+
+int sim_rhs_core(const sim_model *sm, double theta, const double *y, double wd, double *dy,
+                 double *acc, sim_out *out)
+{
+    const double w = y[sm->iw];
     const int np = sm->np;
     const double p1 = y[sm->ip1], p2 = y[sm->ip2], p3 = y[sm->ip3];
     const double pport[4] = {0.0, p1, p2, p3};
@@ -141,13 +149,13 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
         leak += qh * (pc[0] - p3) + qf * (pc[1] - pc[0]);
         const double net_h = q[0] - qh + qf - dv[0];
         const double net_f = q[1] - qf - dv[1];
-        dy[sm->ih + i] = sim_chamber_modulus(sm, pc[0]) / vol[0] * net_h / w;
-        dy[sm->ifo + i] = sim_chamber_modulus(sm, pc[1]) / vol[1] * net_f / w;
+        dy[sm->ih + i] = sim_chamber_modulus(sm, pc[0]) / vol[0] * net_h / wd;
+        dy[sm->ifo + i] = sim_chamber_modulus(sm, pc[1]) / vol[1] * net_f / wd;
         comp_ch += pc[0] * net_h + pc[1] * net_f;
         /* the case (part of the P3 node) gives up what the pistons sweep */
         qcase += qh + sm->area_head * kin[1] * w;
 
-        const cb_piston_input in = {kin[0], kin[1], kin[2], w, pc[0], pc[1], p3};
+        const cb_piston_input in = {kin[0], kin[1], kin[2], w != 0.0 ? w : sm->w_rest, pc[0], pc[1], p3};
         cb_piston_forces f;
         if (cb_piston_force_balance_trusted(&sm->geom, &in, sm->friction ? &sm->fr : NULL,
                                             &f, NULL) != CB_OK) {
@@ -186,7 +194,7 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
                                    w / CB_RPM, sm->nu, &bm, NULL) == CB_OK)
             moment = bm.total_nm;
     }
-    dy[sm->iw] = (torque - moment) / sm->inertia / w;
+    dy[sm->iw] = (torque - moment) / sm->inertia / wd;
 
     /* lines: net inflow from the machine side, then the boundary */
     const double net1 = -qport[1] - q13 + q21;
@@ -200,7 +208,7 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
     } else {
         qsrc1 = s->q1;
         const double r = qsrc1 + net1;
-        dy[sm->ip1] = line_modulus(sm, p1) / s->line_volume[0] * r / w;
+        dy[sm->ip1] = line_modulus(sm, p1) / s->line_volume[0] * r / wd;
         comp_line += p1 * r;
     }
     if (sm->held[2]) {
@@ -211,7 +219,7 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
         qload = cb_orifice_flow(p2, a, sqrt(4.0 * a / M_PI), sm->load_xi, sm->rho, sm->nu,
                                 sm->re_crit);
         const double r = net2 - qload;
-        dy[sm->ip2] = line_modulus(sm, p2) / s->line_volume[1] * r / w;
+        dy[sm->ip2] = line_modulus(sm, p2) / s->line_volume[1] * r / wd;
         comp_line += p2 * r;
     }
     if (sm->held[3]) {
@@ -223,11 +231,11 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
         qsrc3 = (p3s - p3) / s->p3_resistance;
         supply = (p3s - p3) * qsrc3;
         const double r = qsrc3 + net3;
-        dy[sm->ip3] = line_modulus(sm, p3) / s->line_volume[2] * r / w;
+        dy[sm->ip3] = line_modulus(sm, p3) / s->line_volume[2] * r / wd;
         comp_line += p3 * r;
     }
 
-    const double iw = 1.0 / w;
+    const double iw = 1.0 / wd;
     if (acc) {
         acc[SIM_ACC_SRC1] = p1 * qsrc1 * iw;
         acc[SIM_ACC_SRC3] = p3s * qsrc3 * iw;

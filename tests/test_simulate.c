@@ -14,8 +14,7 @@
  *    the P2 port flow ripple;
  *  - the precompression study: a later P2 opening raises the overshoot and
  *    lowers the port ripple; bad cases are refused before any run;
- *  - transients: a small load step is the first-order lag C / G of the P2
- *    node; a start-up from rest settles at the periodic state;
+ *  (the transients are tests/test_transient.c)
  *  - the lossless machine with very stiff oil is the ideal transformer
  *    (p2 = p3 + r (p1 - p3), Q2 = Q1 / r) and delivers without kinematic
  *    ripple;
@@ -441,71 +440,6 @@ static void test_precompression_study_trades_ripple_for_overshoot(void **state)
     assert_string_equal(err.param, "distributor.p2_foot_open_deg");
 }
 
-/* ---- transients ------------------------------------------------------------ */
-
-static void test_load_step_is_a_first_order_lag_of_the_p2_line(void **state)
-{
-    (void)state;
-    /* a 2 % smaller load orifice at 40 L/min (a stable periodic state): the
-     * machine is a flow source into the P2 line (and the P1 line seen
-     * through the ratio) drained by the load orifice, so p2 moves to its
-     * new level as a first-order lag of time constant C / G (analytic,
-     * linearised at the new state) */
-    cb_transient_settings ts;
-    cb_transient_settings_default(&ts);
-    ts.kind = CB_TRANSIENT_LOAD_STEP;
-    ts.sim.q1 = 40.0 * CB_LPM;
-    ts.sim.p2 = 400.0 * CB_BAR;
-    ts.sim.losses = 0;
-    ts.load_factor = 0.98;
-    ts.duration = 1.0;
-    ts.samples = 400;
-    cb_transient_result r;
-    cb_error err;
-    if (cb_transient_run(ref_model, &ts, &r, &err) != CB_OK)
-        fail_msg("transient: %s", err.message);
-    assert_near(r.p2_0, ts.sim.p2, 1e-3 * ts.sim.p2, "p2 before the step");
-    /* the orifice alone would take p2 to p2 / f^2 (+4.1 %); the machine's
-     * delivery falls as p2 rises (the oil's compression, eq. 13): a bit less */
-    assert_true(r.p2_end > ts.sim.p2 * 1.03 && r.p2_end < ts.sim.p2 / (0.98 * 0.98));
-    assert_true(isfinite(r.p2_time_constant));
-    assert_near(r.p2_time_constant, r.p2_tau_linear, 0.05 * r.p2_tau_linear, "p2 time constant");
-    /* the speed follows Q1 / D_M: unchanged by the load */
-    assert_near(r.speed_end, r.speed0, 5e-3 * r.speed0, "speed");
-    cb_transient_free(&r);
-}
-
-static void test_startup_from_rest_reaches_the_periodic_state(void **state)
-{
-    (void)state;
-    /* the Q1 source switched on with every pressure at p3 and the rotor at
-     * 2 % of its speed: the lines fill, the rotor runs up and p2 settles
-     * where the periodic state of the same point has it */
-    cb_transient_settings ts;
-    cb_transient_settings_default(&ts);
-    ts.kind = CB_TRANSIENT_STARTUP;
-    ts.sim.q1 = 40.0 * CB_LPM;
-    ts.sim.p2 = 400.0 * CB_BAR;
-    ts.duration = 1.2;
-    ts.samples = 300;
-    cb_transient_result r;
-    cb_error err;
-    if (cb_transient_run(ref_model, &ts, &r, &err) != CB_OK)
-        fail_msg("transient: %s", err.message);
-    assert_near(r.p2_0, ts.sim.p3, 1.0, "p2 at rest");
-    assert_true(r.speed0 < 0.05 * r.speed_end);
-    assert_near(r.p2_end, ts.sim.p2, 0.01 * ts.sim.p2, "p2 settled");
-    cb_simulate_result pr;
-    run(ref_model, &ts.sim, &pr);
-    assert_near(r.speed_end, pr.omega, 0.01 * pr.omega, "speed settled");
-    cb_simulate_free(&pr);
-    /* the time is the samples' own: rising, to the duration */
-    for (int k = 1; k < r.n; k++)
-        assert_true(r.time[k] > r.time[k - 1]);
-    assert_true(r.time[r.n - 1] >= ts.duration);
-    cb_transient_free(&r);
-}
-
 /* ---- lossless limit ----------------------------------------------------- */
 
 static void test_lossless_stiff_machine_is_the_ideal_transformer(void **state)
@@ -775,8 +709,6 @@ int main(void)
         cmocka_unit_test(test_delayed_p2_opening_precompresses_the_foot_chamber),
         cmocka_unit_test(test_precompression_and_a_v_notch_calm_the_p2_port),
         cmocka_unit_test(test_precompression_study_trades_ripple_for_overshoot),
-        cmocka_unit_test(test_load_step_is_a_first_order_lag_of_the_p2_line),
-        cmocka_unit_test(test_startup_from_rest_reaches_the_periodic_state),
         cmocka_unit_test(test_lossless_stiff_machine_is_the_ideal_transformer),
         cmocka_unit_test(test_cycle_averages_agree_with_the_quasi_static_point),
         cmocka_unit_test(test_five_piston_variant_agrees_with_the_quasi_static_point),

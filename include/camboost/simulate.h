@@ -58,7 +58,8 @@
  *    viscosity too, as in the quasi-static model; cavitation as a modulus that falls to
  *    zero within a few tenths of a bar below the cavitation pressure;
  *  - the block angle is the independent variable: a rotor that stops ends
- *    the run (CB_ERR_NOT_CONVERGED, "the rotor stalls").
+ *    the run (CB_ERR_NOT_CONVERGED, "the rotor stalls"); the transients
+ *    (below) integrate in time instead and start from rest.
  * Against the quasi-static point of the same conditions (bench form) the
  * cycle means differ by the commutations: a chamber reaches its new port's
  * pressure through the opening valve over a few degrees instead of at the
@@ -337,17 +338,29 @@ cb_status cb_precompression_write(const cb_precompression_result *r, const char 
                                   cb_error *err);
 
 /* ---- transients (docs/model.md §13.12) ------------------------------------
- * The same model integrated in time from a given start instead of to its
- * periodic state:
- *  - start-up: every chamber and line at p3 and the rotor nearly at rest
- *    (start_speed) when the Q1 source is switched on at t = 0 (form Q1_P2,
- *    the load orifice of the periodic state of the settings' point);
+ * The same model integrated with TIME as the independent variable (the
+ * block angle theta a state, dtheta/dt = omega, every node dp/dt = K/V
+ * (sum Q_in - dV/dtheta omega) with no division by omega), so that a rotor
+ * at rest is an ordinary state:
+ *  - start-up: every chamber and line at p3 and the rotor at rest
+ *    (start_speed 0; a positive start_speed is a flying start) when the Q1
+ *    source is switched on at t = 0 (form Q1_P2, the load orifice of the
+ *    periodic state of the settings' point): p1 rises until the torque
+ *    breaks the rotor away, then the machine runs up;
  *  - load step: from the periodic state of the settings' point, the load
  *    orifice area multiplied by load_factor at t = 0.
- * The block angle stays the independent variable, so the rotor cannot start
- * from exactly zero speed: start-up begins at start_speed (default 2 % of
- * the quasi-static speed), and a run in which the rotor stalls ends with
- * CB_ERR_NOT_CONVERGED. */
+ * The rotor at rest: J domega/dt = T - M with T the piston torques of the
+ * force balance with the friction of a forward start (the Stribeck curves
+ * at zero speed: the boundary coefficient, the contacts' breakaway) and M
+ * the bearing's moment at zero speed (its sliding and seal parts, the
+ * bearing's breakaway). While T - M <= 0 the rotor is held (omega = 0,
+ * theta fixed); when T - M rises through 0 it breaks away; a rotor that
+ * slows to omega = 0 with T - M <= 0 sticks again. omega is never
+ * negative: a rotor held at rest whose torque with the friction reversed
+ * would drive it backwards ends the run with CB_ERR_NOT_CONVERGED ("the
+ * rotor would turn backwards": reverse running is not modelled). The
+ * valve switches are functions of theta, found by CVODE's root finding
+ * (the integration restarts at each). */
 typedef enum cb_transient_kind {
     CB_TRANSIENT_STARTUP = 0,
     CB_TRANSIENT_LOAD_STEP = 1
@@ -358,8 +371,8 @@ typedef struct cb_transient_settings {
     int kind;                 /* cb_transient_kind */
     double duration;          /* s (1) */
     double load_factor;       /* load step: new / old load area (0.9) */
-    double start_speed;       /* rad/s, start-up; 0 = 2 % of the
-                                 quasi-static speed */
+    double start_speed;       /* rad/s, start-up: 0 = from rest (default),
+                                 > 0 a flying start at that speed */
     int samples;              /* samples over the duration (1000) */
 } cb_transient_settings;
 
@@ -376,6 +389,12 @@ typedef struct cb_transient_result {
     double load_area0, load_area1; /* m2, before and after the step */
     double speed0, speed_end; /* rad/s at the start and the end (means of the
                                  last revolution for the end) */
+    double speed_running;     /* rad/s, the periodic state's speed at the
+                                 settings' point (after the step); NaN for a
+                                 start-up at a point that has none (leakage
+                                 takes the whole feed, or it stalls: the run
+                                 then uses the load orifice of the ideal
+                                 transformer, Q1/r at p2) */
     double p2_0, p2_end;      /* Pa, the same for p2 */
     double p2_time_constant;  /* s, time for p2 to cover 63.2 % of its
                                  change (NaN if it did not) */
@@ -386,6 +405,22 @@ typedef struct cb_transient_result {
                                  and of the machine's delivery together, from
                                  the step's static gain (1 - f) Q0 / dp2;
                                  for start-up the load's alone, Q2 / (2 p2) */
+    double time_to_90pct_speed; /* s, start-up: first time the speed reaches
+                                 90 % of speed_running (NaN if it did not) */
+    double breakaway_time;    /* s, start-up from rest: when the rotor first
+                                 moved (NaN if it never did; 0 flying start) */
+    double breakaway_p1;      /* Pa, p1 at that instant */
+    double p1_peak, p2_peak;  /* Pa, highest line pressures over the run
+                                 (the samples and every valve switch) */
+    double angle_end;         /* rad, block angle turned over the run */
+    int stick_events;         /* times the rotor came to rest and stuck */
+    /* volumes over the run, m3: from the P1 source, from the P3 source,
+     * into the load, into the machine from the P1 line (valves and
+     * valve-face lands) */
+    double v_source1, v_source3, v_load, v_port1;
+    cb_simulate_energy energy; /* J over the run (kinetic: the change of
+                                 the rotor's and the pistons' energy) */
+    double energy_balance_error_pct; /* 100 residual / energy in */
 } cb_transient_result;
 
 /* Run the transient; the caller frees r with cb_transient_free. */
@@ -395,7 +430,8 @@ void cb_transient_free(cb_transient_result *r);
 
 /* DIR/transient.csv (field table "transient_sample": time, speed, line
  * pressures, load and source flows) and with o->plots the picture
- * transient (speed and p2 against time). */
+ * transient (speed and p2 against time). The summary is the field table
+ * "transient" (camboost/fields.h). */
 cb_status cb_transient_write(const cb_transient_result *r, const char *dir,
                              const cb_write_options *o, cb_write_report *rep,
                              cb_error *err);
