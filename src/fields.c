@@ -99,6 +99,7 @@ const cb_field_table *const *cb_field_tables(size_t *n)
         &cb_sweep_effect_fields, &cb_sweep_sensitivity_fields,
         &cb_precompression_fields,
         &cb_transient_sample_fields,
+        &cb_transient_fields,
     };
     if (n)
         *n = sizeof tables / sizeof tables[0];

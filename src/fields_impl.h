@@ -38,6 +38,7 @@ extern const cb_field_table cb_simulate_fields, cb_simulate_sample_fields, cb_si
     cb_simulate_harmonic_fields; /* simulate.h */
 extern const cb_field_table cb_precompression_fields; /* simulate.h: src/simulate_study.c */
 extern const cb_field_table cb_transient_sample_fields; /* simulate.h: src/simulate_study.c */
+extern const cb_field_table cb_transient_fields; /* simulate.h: src/simulate_study.c */
 
 extern const cb_field_table cb_space_fields, cb_derived_fields; /* src/space.c: cb_space, cb_derived */
 

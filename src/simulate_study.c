@@ -340,6 +340,92 @@ const cb_field_table cb_transient_sample_fields = {
     .record_size = sizeof(transient_row),
 };
 
+/* the summary ("transient", simulate --transient --json) */
+typedef cb_transient_result TRR;
+
+#define TS(member, nm, un, sc, fmt, desc) CB_F_REAL(TRR, member, nm, un, sc, fmt, 0, desc)
+#define TE(member, nm, desc)                                                     \
+    {.name = nm, .unit = "J", .description = desc, .type = CB_FIELD_REAL,        \
+     .offset = offsetof(TRR, energy.member), .format = "%.6g", .group = "energy_j"}
+#define TV(member, nm, desc)                                                     \
+    {.name = nm, .unit = "L", .description = desc, .type = CB_FIELD_REAL,        \
+     .offset = offsetof(TRR, member), .scale = CB_LITRE, .format = "%.6g", .group = "volume_l"}
+
+static const char *transient_kind_of(const void *r)
+{
+    return ((const TRR *)r)->kind == CB_TRANSIENT_STARTUP ? "startup" : "load-step";
+}
+static double transient_duration_of(const void *r)
+{
+    const TRR *x = r;
+    return x->n > 0 ? x->time[x->n - 1] : NAN;
+}
+static double transient_revolutions_of(const void *r)
+{
+    return ((const TRR *)r)->angle_end / (2.0 * M_PI);
+}
+
+static const cb_field transient_summary_fields[] = {
+    {.name = "transient", .unit = "", .type = CB_FIELD_TEXT, .text = transient_kind_of,
+     .description = "startup (from rest under a Q1 step) or load-step"},
+    {.name = "duration_s", .unit = "s", .type = CB_FIELD_REAL, .get = transient_duration_of, .format = "%.4f",
+     .description = "time integrated"},
+    TS(speed0, "speed_start_rpm", "rpm", CB_RPM, "%.3f", "block speed at t = 0 (0: at rest)"),
+    TS(speed_end, "speed_end_rpm", "rpm", CB_RPM, "%.3f", "block speed, mean of the last revolution"),
+    TS(speed_running, "speed_running_rpm", "rpm", CB_RPM, "%.3f",
+       "block speed of the periodic state of the point (empty: the point has none)"),
+    TS(time_to_90pct_speed, "time_to_90pct_speed_ms", "ms", CB_MS, "%.2f",
+       "start-up: first time the speed reaches 90 % of the running speed"),
+    TS(breakaway_time, "breakaway_ms", "ms", CB_MS, "%.4f",
+       "start-up: when the torque broke the rotor away (empty: it never moved)"),
+    TS(breakaway_p1, "breakaway_p1_bar", "bar", CB_BAR, "%.3f", "P1 line pressure at the breakaway"),
+    TS(p1_peak, "p1_peak_bar", "bar", CB_BAR, "%.3f", "highest P1 line pressure over the run"),
+    TS(p2_peak, "p2_peak_bar", "bar", CB_BAR, "%.3f", "highest P2 line pressure over the run"),
+    TS(p2_0, "p2_start_bar", "bar", CB_BAR, "%.3f", "P2 line pressure at t = 0"),
+    TS(p2_end, "p2_end_bar", "bar", CB_BAR, "%.3f", "P2 line pressure, mean of the last revolution"),
+    TS(p2_time_constant, "p2_time_constant_ms", "ms", CB_MS, "%.2f", "time for p2 to cover 63.2 % of its change"),
+    TS(p2_tau_linear, "p2_tau_linear_ms", "ms", CB_MS, "%.2f",
+       "first-order estimate C / G of the P2 node (docs/model.md §13.12)"),
+    TS(load_area0, "load_area_before_mm2", "mm2", CB_MM2, "%.5f", "load orifice area before the step"),
+    TS(load_area1, "load_area_after_mm2", "mm2", CB_MM2, "%.5f", "load orifice area after the step"),
+    {.name = "revolutions", .unit = "", .type = CB_FIELD_REAL, .get = transient_revolutions_of, .format = "%.3f",
+     .description = "revolutions turned over the run"},
+    CB_F_INT(TRR, stick_events, "stick_events", 0, "times the rotor came to rest and stuck"),
+    TS(energy_balance_error_pct, "energy_balance_error_pct", "%", 1.0, "%.4f",
+       "100 residual / energy in, over the run"),
+    TE(source_p1, "source_p1", "p1 Q1 delivered by the P1 source"),
+    TE(source_p3, "source_p3", "p3 Q3 delivered by the P3 source"),
+    TE(load, "load", "p2 Q_load taken by the load"),
+    TE(throttle[0], "throttle_p1", "valve, groove and drilling drops on P1"),
+    TE(throttle[1], "throttle_p2", "the same on P2"),
+    TE(throttle[2], "throttle_p3", "the same on P3"),
+    TE(supply_p3, "supply_p3", "P3 supply resistance"),
+    TE(leakage, "leakage", "rings and valve-face lands"),
+    TE(friction_rb, "friction_rb", "roller/bushing friction"),
+    TE(friction_pb, "friction_pb", "piston/bore friction"),
+    TE(bearing, "bearing", "bearing moment"),
+    TE(compression_chambers, "compression_chambers", "sum of p V/K dp over the chambers"),
+    TE(compression_lines, "compression_lines", "the same over the line volumes (their stored energy)"),
+    TE(kinetic, "kinetic", "change of the rotor's and pistons' kinetic energy"),
+    TE(residual, "residual", "in - out - losses - stored"),
+    TV(v_source1, "from_p1_source", "oil from the P1 source"),
+    TV(v_source3, "from_p3_source", "oil from the P3 source (< 0: returned to it)"),
+    TV(v_load, "into_load", "oil through the load orifice"),
+    TV(v_port1, "into_machine_from_p1", "oil into the machine from the P1 line (valves and lands)"),
+    CB_F_INT(TRR, n, "samples", 0, "samples in transient.csv"),
+    {.name = "warning", .unit = "", .type = CB_FIELD_TEXT, .offset = offsetof(TRR, warning),
+     .flags = CB_FIELD_OMIT_EMPTY,
+     .description = "why the run is outside the model's validity (the energy balance misses more than 1 %)"},
+};
+
+const cb_field_table cb_transient_fields = {
+    .name = "transient",
+    .description = "a transient's summary (camboost simulate --transient --json)",
+    .fields = transient_summary_fields,
+    .n = CB_F_COUNT(transient_summary_fields),
+    .record_size = sizeof(TRR),
+};
+
 cb_status cb_transient_write(const cb_transient_result *r, const char *dir,
                              const cb_write_options *o, cb_write_report *rep,
                              cb_error *err)
@@ -368,10 +454,20 @@ cb_status cb_transient_write(const cb_transient_result *r, const char *dir,
     if (st != CB_OK || !o->plots)
         return st;
     rep->images = 1;
-    char tau[160] = "";
+    char tau[160] = "", run[200] = "";
     if (isfinite(r->p2_time_constant))
         snprintf(tau, sizeof tau, "p_2 reaches 63 %% of its change in %.1f ms (linearised estimate %.1f ms)",
                  r->p2_time_constant / CB_MS, r->p2_tau_linear / CB_MS);
+    if (r->kind == CB_TRANSIENT_STARTUP) {
+        if (!isfinite(r->breakaway_time))
+            snprintf(run, sizeof run, ". The rotor stays at rest");
+        else if (isfinite(r->time_to_90pct_speed))
+            snprintf(run, sizeof run, ", breakaway at %.2f ms (p_1 %.1f bar), 90 %% of the speed at %.1f ms",
+                     r->breakaway_time / CB_MS, r->breakaway_p1 / CB_BAR, r->time_to_90pct_speed / CB_MS);
+        else
+            snprintf(run, sizeof run, ", breakaway at %.2f ms (p_1 %.1f bar)", r->breakaway_time / CB_MS,
+                     r->breakaway_p1 / CB_BAR);
+    }
     char body[3000];
     const int k = snprintf(
         body, sizeof body,
@@ -380,17 +476,17 @@ cb_status cb_transient_write(const cb_transient_result *r, const char *dir,
         "set xlabel 'time [s]'\n"
         "set grid\n"
         "set key bottom right box opaque\n"
-        "set title 'block speed: %.1f -> %.1f rpm'\n"
+        "set title \"block speed: %.1f -> %.1f rpm%s\"\n"
         "set ylabel 'speed [rpm]'\n"
         "plot 'transient.csv' skip 1 using 1:2 with lines lw 2 lc rgb '#0072b2' title 'speed'\n"
-        "set title \"line pressures: p_2 %.1f -> %.1f bar. %s\"\n"
+        "set title \"line pressures: p_2 %.1f -> %.1f bar, peaks p_1 %.1f, p_2 %.1f bar. %s\"\n"
         "set ylabel 'pressure [bar]'\n"
         "plot 'transient.csv' skip 1 using 1:4 with lines lw 2 lc rgb '#d55e00' title 'p_2', "
         "'' skip 1 using 1:3 with lines lw 1.5 lc rgb '#009e73' title 'p_1'\n"
         "unset multiplot\n",
         r->kind == CB_TRANSIENT_STARTUP ? "Start-up from rest under a Q1 step" : "Load step",
-        r->load_area0 / CB_MM2, r->load_area1 / CB_MM2, r->speed0 / CB_RPM, r->speed_end / CB_RPM,
-        r->p2_0 / CB_BAR, r->p2_end / CB_BAR, tau);
+        r->load_area0 / CB_MM2, r->load_area1 / CB_MM2, r->speed0 / CB_RPM, r->speed_end / CB_RPM, run,
+        r->p2_0 / CB_BAR, r->p2_end / CB_BAR, r->p1_peak / CB_BAR, r->p2_peak / CB_BAR, tau);
     if (k < 0 || (size_t)k >= sizeof body)
         return cb_error_set(err, CB_ERR_NOMEM, "transient: picture script too long");
     return plot_render_report(dir, "transient", 1100, 850, body, "transient", rep, err);

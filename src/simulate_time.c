@@ -14,6 +14,7 @@
  *    friction of a forward start, sim_model.w_rest) rising through 0.
  * Energies and volumes are CVODE quadratures in time (J and m3). */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -29,6 +30,8 @@ void cb_transient_settings_default(cb_transient_settings *s)
 {
     memset(s, 0, sizeof *s);
     cb_simulate_settings_default(&s->sim);
+    s->sim.q1 = 40.0 * CB_LPM;
+    s->sim.p2 = 400.0 * CB_BAR;
     s->kind = CB_TRANSIENT_STARTUP;
     s->duration = 1.0;
     s->load_factor = 0.9;
@@ -88,6 +91,13 @@ enum { TQ_SOURCE3 = SIM_ACC_COUNT, TQ_PORT1, TQ_COUNT };
 /* a rotor at rest meets its friction as at this speed (rad/s): forward,
  * at the Stribeck curves' zero-speed (boundary) coefficient */
 #define TR_W_REST 1e-9
+/* hysteresis of the stick/slip switches, far below anything physical and
+ * far above round-off: the rotor breaks away when its net torque at rest
+ * exceeds TR_BREAK_NM, and sticks when its speed falls below -TR_STOP_W
+ * (a breakaway at a torque of exactly zero would otherwise chatter
+ * between the two modes at the round-off of the speed) */
+#define TR_BREAK_NM 1e-6
+#define TR_STOP_W 1e-6
 
 typedef struct tr_run {
     sim_model *sm;
@@ -163,11 +173,11 @@ static int tr_root(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
         double net;
         if (tr_rest_torque(r, yd, 1, &net) != 0)
             return 1;
-        g[0] = net;
+        g[0] = net - TR_BREAK_NM;
         g[1] = 1.0;
     } else {
         g[0] = yd[r->ith] - r->theta_next;
-        g[1] = yd[r->sm->iw];
+        g[1] = yd[r->sm->iw] + TR_STOP_W;
     }
     return 0;
 }
@@ -398,6 +408,12 @@ static void transient_energy(const sim_model *sm, cb_transient_result *r, const 
                   (e->compression_chambers + e->compression_lines + e->kinetic);
     const double in = e->source_p1 + fmax(e->source_p3, 0.0);
     r->energy_balance_error_pct = in > 0.0 ? 100.0 * e->residual / in : 0.0;
+    if (fabs(r->energy_balance_error_pct) > 1.0)
+        snprintf(r->warning, sizeof r->warning,
+                 "the energy balance misses %.1f %% of the input: pistons lifted off the cam or chambers "
+                 "cavitated (a piston then transmits nothing while its chambers follow the cam): the run is "
+                 "outside the model's validity",
+                 fabs(r->energy_balance_error_pct));
     r->v_source1 = q[SIM_ACC_Q1];
     r->v_source3 = q[TQ_SOURCE3];
     r->v_load = q[SIM_ACC_QLOAD];
@@ -477,13 +493,15 @@ cb_status cb_transient_run(const cb_model *m, const cb_transient_settings *s, cb
         return st;
     /* the periodic state of the point (after the step, for a load step
      * the start): the load orifice, the running speed. A start-up at a
-     * point without one (leakage takes the whole feed, or the rotor
-     * stalls) still runs, with the load orifice of the ideal transformer
-     * (Q1/r at p2) and no running speed */
+     * point the feed cannot drive (the quasi-static point is inoperable:
+     * leakage takes the whole feed) still runs, with the load orifice of
+     * the ideal transformer (Q1/r at p2) and no running speed: the rotor
+     * is held or creeps. A point whose periodic state stalls is refused */
     cb_simulate_result pr;
     st = cb_simulate_run(m, &s->sim, &pr, err);
     const int periodic = st == CB_OK;
-    if (st != CB_OK && !(s->kind == CB_TRANSIENT_STARTUP && st == CB_ERR_NOT_CONVERGED))
+    if (st != CB_OK && !(s->kind == CB_TRANSIENT_STARTUP && st == CB_ERR_NOT_CONVERGED &&
+                         pr.start.status == CB_POINT_INOPERABLE))
         return st;
     st = CB_OK;
     sim_model *sm = calloc(1, sizeof *sm);
@@ -562,7 +580,7 @@ cb_status cb_transient_run(const cb_model *m, const cb_transient_settings *s, cb
             st = cb_error_set(err, CB_ERR_NOT_CONVERGED, "transient: a piston locks at rest");
             goto done;
         }
-        run.stuck = net <= 0.0;
+        run.stuck = net <= TR_BREAK_NM;
         if (!run.stuck) {
             r->breakaway_time = 0.0;
             r->breakaway_p1 = y[sm->ip1];
@@ -616,7 +634,7 @@ cb_status cb_transient_run(const cb_model *m, const cb_transient_settings *s, cb
                         st = cb_error_set(err, CB_ERR_NOT_CONVERGED, "transient: a piston locks at rest");
                         goto done;
                     }
-                    if (net <= 0.0) {
+                    if (net <= TR_BREAK_NM) {
                         run.stuck = 1;
                         r->stick_events++;
                     }

@@ -376,6 +376,10 @@ typedef struct cb_transient_settings {
     int samples;              /* samples over the duration (1000) */
 } cb_transient_settings;
 
+/* Defaults: the simulate defaults at a stable point, Q1 40 L/min and p2
+ * 400 bar (at the simulate default 20 L/min / 550 bar the periodic state
+ * is unstable, docs/model.md §13.6), start-up from rest, 1 s, 1000
+ * samples, load factor 0.9. */
 void cb_transient_settings_default(cb_transient_settings *s);
 
 typedef struct cb_transient_result {
@@ -391,10 +395,13 @@ typedef struct cb_transient_result {
                                  last revolution for the end) */
     double speed_running;     /* rad/s, the periodic state's speed at the
                                  settings' point (after the step); NaN for a
-                                 start-up at a point that has none (leakage
-                                 takes the whole feed, or it stalls: the run
-                                 then uses the load orifice of the ideal
-                                 transformer, Q1/r at p2) */
+                                 start-up at a point the feed cannot drive
+                                 (the quasi-static point is inoperable:
+                                 leakage takes the whole feed; the run then
+                                 uses the load orifice of the ideal
+                                 transformer, Q1/r at p2). A point whose
+                                 periodic state stalls is refused as by
+                                 cb_simulate_run */
     double p2_0, p2_end;      /* Pa, the same for p2 */
     double p2_time_constant;  /* s, time for p2 to cover 63.2 % of its
                                  change (NaN if it did not) */
@@ -421,6 +428,12 @@ typedef struct cb_transient_result {
     cb_simulate_energy energy; /* J over the run (kinetic: the change of
                                  the rotor's and the pistons' energy) */
     double energy_balance_error_pct; /* 100 residual / energy in */
+    char warning[256];        /* "" or why the run is outside the model's
+                                 validity (the energy balance misses more
+                                 than 1 %: pistons lifted off the cam or
+                                 chambers cavitated, where the model lets a
+                                 piston transmit nothing while its chambers
+                                 follow the cam) */
 } cb_transient_result;
 
 /* Run the transient; the caller frees r with cb_transient_free. */

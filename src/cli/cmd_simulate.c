@@ -20,7 +20,8 @@ static const char simulate_help[] =
     "       camboost simulate --precompression [--vary KEY=V1,V2,...] [--q1 LPM --p2 BAR]\n"
     "                         [options above]\n"
     "       camboost simulate --transient startup|load-step [--duration S]\n"
-    "                         [--load-factor F] [--q1 LPM --p2 BAR] [options above]\n\n"
+    "                         [--load-factor F] [--start-speed RPM] [--q1 LPM --p2 BAR]\n"
+    "                         [options above]\n\n"
     "The chamber-resolved time-domain model: the pressure of every chamber, of the\n"
     "three port lines and the speed of the free rotor integrated through the valve\n"
     "timing (SUNDIALS CVODES), to the periodic steady state (Newton shooting from\n"
@@ -54,12 +55,18 @@ static const char simulate_help[] =
     "                      ([distributor] unless KEY is section.key), on top of\n"
     "                      the design file\n"
     "  --transient startup|load-step  integrate in time instead: start-up from\n"
-    "                      (near) rest under a Q1 step (every pressure at p3),\n"
-    "                      or a step of the load orifice area from the periodic\n"
+    "                      rest under a Q1 step (every pressure at p3; the rotor\n"
+    "                      held until the torque exceeds its breakaway), or a\n"
+    "                      step of the load orifice area from the periodic\n"
     "                      state; -o default out/transient: transient.csv and\n"
-    "                      the picture transient (speed and p2 against time)\n"
+    "                      the picture transient (speed and p2 against time);\n"
+    "                      the summary gives the time to 90 % of the running\n"
+    "                      speed, the breakaway, the peak p1 and p2 and the\n"
+    "                      energy balance over the run\n"
     "  --duration S        transient length, seconds (default 1)\n"
-    "  --load-factor F     load step: new / old load orifice area (default 0.9)\n\n"
+    "  --load-factor F     load step: new / old load orifice area (default 0.9)\n"
+    "  --start-speed RPM   start-up: block speed at t = 0 (default 0: from rest;\n"
+    "                      above 0 a flying start)\n\n"
     "Pressures are gauge. Exit 0 on success, 1 if the model does not run or a file\n"
     "cannot be written, 2 bad input.\n";
 
@@ -73,6 +80,7 @@ static const char *const params[][2] = {
 
 static const char *const transient_params[][2] = {
     {"transient.duration_s", "--duration"}, {"transient.load_factor", "--load-factor"},
+    {"transient.start_speed_rpm", "--start-speed"},
     {"simulate.q1_lpm", "--q1"},            {"simulate.p2_bar", "--p2"},
     {"simulate.p1_bar", "--p1"},            {"simulate.form", "--p1"},
     {"simulate.load", "--load"},
@@ -113,8 +121,8 @@ static int parse_load(const char *opt, const char *text, void *target)
 typedef struct simulate_opts {
     const char *design, *outdir, *vary;
     int have_p1, have_p2, have_q1, have_outdir, json, no_plots, lossless, precompression;
-    int transient, have_duration, have_factor;
-    double duration, load_factor;
+    int transient, have_duration, have_factor, have_start_speed;
+    double duration, load_factor, start_speed;
     double step_deg;
     cb_simulate_settings s;
 } simulate_opts;
@@ -139,6 +147,7 @@ static int parse_simulate(int argc, char **argv, simulate_opts *o)
         {"--transient", NULL, CLI_CUSTOM, &o->transient, .parse = parse_transient},
         {"--duration", NULL, CLI_REAL, &o->duration, -1e9, 1e9, 1.0, 0, &o->have_duration},
         {"--load-factor", NULL, CLI_REAL, &o->load_factor, -1e9, 1e9, 1.0, 0, &o->have_factor},
+        {"--start-speed", NULL, CLI_REAL, &o->start_speed, -1e9, 1e9, CB_RPM, 0, &o->have_start_speed},
         {"--line-volume", NULL, CLI_REAL, &s->line_volume[1], -1e9, 1e9, CB_LITRE},
         {"--load", NULL, CLI_CUSTOM, &s->load, .parse = parse_load},
         {"--revolutions", NULL, CLI_INT, &s->revolutions, -1e9, 1e9},
@@ -158,8 +167,8 @@ static int parse_simulate(int argc, char **argv, simulate_opts *o)
         o->outdir = "out/precompression";
     if (o->transient && o->precompression)
         return cli_fail(CLI_USAGE, "simulate: --transient and --precompression are two studies: give one");
-    if ((o->have_duration || o->have_factor) && !o->transient)
-        return cli_fail(CLI_USAGE, "simulate: --duration and --load-factor go with --transient");
+    if ((o->have_duration || o->have_factor || o->have_start_speed) && !o->transient)
+        return cli_fail(CLI_USAGE, "simulate: --duration, --load-factor and --start-speed go with --transient");
     if (o->transient && !o->have_outdir)
         o->outdir = "out/transient";
     if (o->transient && !o->have_q1 && !o->have_p1 && !o->have_p2)
@@ -204,12 +213,19 @@ static int transient(const simulate_opts *o)
 {
     cb_transient_settings ts;
     cb_transient_settings_default(&ts);
+    const cb_simulate_settings point = ts.sim;
     ts.sim = o->s;
+    if (!o->have_q1 && !o->have_p1 && !o->have_p2) { /* the transients' default point */
+        ts.sim.q1 = point.q1;
+        ts.sim.p2 = point.p2;
+    }
     ts.kind = o->transient - 1;
     if (o->have_duration)
         ts.duration = o->duration;
     if (o->have_factor)
         ts.load_factor = o->load_factor;
+    if (o->have_start_speed)
+        ts.start_speed = o->start_speed;
     cb_design d;
     cb_model *m;
     int rc = cli_load_model(o->design, o->step_deg, &d, &m);
@@ -225,32 +241,23 @@ static int transient(const simulate_opts *o)
         return err.param[0] ? cli_fail_err_map(CLI_USAGE, &err, transient_params, N_TPARAMS) : fail(&err);
     }
     cb_model_free(m);
+    if (r.warning[0])
+        fprintf(stderr, "camboost: warning: %s\n", r.warning);
     if ((rc = cli_lock_dir(o->outdir)) != CLI_OK)
         ; /* another run writes there (reported) */
     else if (cb_transient_write(&r, o->outdir, &wo, &rep, &err) != CB_OK)
         rc = fail(&err);
     else
         cli_warn_report(&rep);
+    const cb_field_table *t = cb_field_table_find("transient");
     if (rc == CLI_OK && o->json) {
-        cb_json *j = cb_json_new();
         const char *files[CB_WRITE_MAX_FILES];
         for (size_t i = 0; i < rep.nfiles; i++)
             files[i] = rep.files[i];
-        cb_status st = j ? CB_OK : CB_ERR_NOMEM;
-        if (st == CB_OK &&
-            (cb_json_add_text(j, "transient", ts.kind == CB_TRANSIENT_STARTUP ? "startup" : "load-step") != CB_OK ||
-             cb_json_add_real(j, "duration_s", r.time[r.n - 1]) != CB_OK ||
-             cb_json_add_real(j, "speed_start_rpm", r.speed0 / CB_RPM) != CB_OK ||
-             cb_json_add_real(j, "speed_end_rpm", r.speed_end / CB_RPM) != CB_OK ||
-             cb_json_add_real(j, "p2_start_bar", r.p2_0 / CB_BAR) != CB_OK ||
-             cb_json_add_real(j, "p2_end_bar", r.p2_end / CB_BAR) != CB_OK ||
-             cb_json_add_real(j, "p2_time_constant_ms", r.p2_time_constant / CB_MS) != CB_OK ||
-             cb_json_add_real(j, "p2_tau_linear_ms", r.p2_tau_linear / CB_MS) != CB_OK ||
-             cb_json_add_real(j, "load_area_before_mm2", r.load_area0 / CB_MM2) != CB_OK ||
-             cb_json_add_real(j, "load_area_after_mm2", r.load_area1 / CB_MM2) != CB_OK ||
-             cb_json_add_int(j, "samples", r.n) != CB_OK ||
-             cb_json_add_text(j, "output_dir", o->outdir) != CB_OK ||
-             cb_json_add_texts(j, "files", files, rep.nfiles) != CB_OK))
+        cb_json *j = cb_json_new();
+        cb_status st = j ? cb_json_add_record(j, NULL, t, &r, &err) : CB_ERR_NOMEM;
+        if (st == CB_OK && (cb_json_add_text(j, "output_dir", o->outdir) != CB_OK ||
+                            cb_json_add_texts(j, "files", files, rep.nfiles) != CB_OK))
             st = CB_ERR_NOMEM;
         if (st == CB_OK)
             st = cb_json_write(stdout, j, &err);
@@ -258,12 +265,9 @@ static int transient(const simulate_opts *o)
         if (st != CB_OK)
             rc = cli_fail(CLI_FAIL, "stdout: JSON output failed");
     } else if (rc == CLI_OK) {
-        printf("transient %s, design %s: speed %.1f -> %.1f rpm, p2 %.1f -> %.1f bar over %.3f s "
-               "(p2 63 %% in %.1f ms, linearised %.1f ms); wrote %zu files in %s\n",
-               ts.kind == CB_TRANSIENT_STARTUP ? "startup" : "load-step", d.name, r.speed0 / CB_RPM,
-               r.speed_end / CB_RPM, r.p2_0 / CB_BAR, r.p2_end / CB_BAR, r.time[r.n - 1],
-               r.p2_time_constant / CB_MS, r.p2_tau_linear / CB_MS, rep.nfiles, o->outdir);
-        if (fflush(stdout) != 0)
+        printf("transient %s, design %s: wrote %zu files in %s\n",
+               ts.kind == CB_TRANSIENT_STARTUP ? "startup" : "load-step", d.name, rep.nfiles, o->outdir);
+        if (cb_text_write(stdout, t, &r, 2, &err) != CB_OK || fflush(stdout) != 0)
             rc = cli_fail(CLI_FAIL, "stdout: write failed");
     }
     cb_transient_free(&r);

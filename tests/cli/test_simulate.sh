@@ -133,6 +133,22 @@ done
     { note "transient.csv header: $(awk 'NR == 1' "$TMP/tr/transient.csv")"; ok=0; }
 [ "$(wc -l < "$TMP/tr/transient.csv")" -gt 100 ] || { note "transient.csv too short"; ok=0; }
 done_case $ok
+# start-up from rest (the default point, 40 L/min / 400 bar): it breaks
+# away, reaches 90 % of the running speed within the run, and the summary
+# says so through the "transient" field table
+run simulate --transient startup --duration 0.4 -o "$TMP/tru" --json --no-plots
+ok=1
+[ "$rc" -eq 0 ] || { note "startup: exit $rc: $err"; ok=0; }
+for k in time_to_90pct_speed_ms breakaway_ms p1_peak_bar p2_peak_bar speed_running_rpm energy_balance_error_pct; do
+    grep -q "\"$k\": -\?[0-9]" "$TMP/out" || { note "startup JSON lacks a number for $k"; ok=0; }
+done
+grep -q '"speed_start_rpm": 0' "$TMP/out" || { note "startup does not start from rest"; ok=0; }
+grep -q '"warning"' "$TMP/out" && { note "startup: $(grep warning "$TMP/out")"; ok=0; }
+done_case $ok
+run simulate --transient startup --start-speed -1 -o "$TMP/trbad"
+expect_usage_error "--start-speed below 0" "--start-speed"
+run simulate --start-speed 100 --q1 20 --p2 550 -o "$TMP/trbad"
+expect_usage_error "--start-speed without --transient" "--start-speed"
 run simulate --transient sideways -o "$TMP/trbad"
 expect_usage_error "--transient with an unknown kind" "--transient"
 run simulate --duration 1 --q1 20 --p2 550 -o "$TMP/trbad"
