@@ -571,8 +571,10 @@ cb_status cb_transient_run(const cb_model *m, const cb_transient_settings *s, cb
     r->breakaway_time = NAN;
     r->breakaway_p1 = NAN;
     if (y[sm->iw] > 0.0) {
-        r->breakaway_time = 0.0;
-        r->breakaway_p1 = y[sm->ip1];
+        if (s->kind == CB_TRANSIENT_STARTUP) { /* a flying start */
+            r->breakaway_time = 0.0;
+            r->breakaway_p1 = y[sm->ip1];
+        }
         run.theta_next = next_switch(&run, 0.0);
     } else {
         double net;

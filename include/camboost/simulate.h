@@ -415,7 +415,8 @@ typedef struct cb_transient_result {
     double time_to_90pct_speed; /* s, start-up: first time the speed reaches
                                  90 % of speed_running (NaN if it did not) */
     double breakaway_time;    /* s, start-up from rest: when the rotor first
-                                 moved (NaN if it never did; 0 flying start) */
+                                 moved (NaN if it never did, and for a load
+                                 step; 0 for a flying start) */
     double breakaway_p1;      /* Pa, p1 at that instant */
     double p1_peak, p2_peak;  /* Pa, highest line pressures over the run
                                  (the samples and every valve switch) */
