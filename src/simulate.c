@@ -35,7 +35,7 @@ void cb_simulate_settings_default(cb_simulate_settings *s)
     s->bulk_scale = 1.0;
     s->revolutions = 40;
     s->samples = 3600;
-    s->rtol = 1e-7;
+    s->rtol = 1e-6;
     s->atol = 300.0;
     s->settle_tol = 1e-3;
 }
@@ -145,6 +145,7 @@ typedef struct sim_run {
     int nbrk;
     double angle;   /* rad integrated in all */
     long steps, rhs_calls, jac_evals, err_fails, conv_fails;
+    long rhs_full, rhs_hyd; /* Jacobian evaluations of either kind */
     int rhs_fail;
 } sim_run;
 
@@ -160,29 +161,44 @@ static int cv_quad(sunrealtype t, N_Vector y, N_Vector dq, void *ud)
     return sim_rhs(r->sm, t, N_VGetArrayPointer(y), r->scratch, N_VGetArrayPointer(dq), NULL);
 }
 
-/* Dense difference-quotient Jacobian (steps scaled to pressures and the
- * speed). */
+/* Dense difference-quotient Jacobian for the Newton matrix (steps scaled
+ * to pressures and the speed). The pressure columns come from the
+ * hydraulic rows alone (sim_rhs_hydraulic: a quarter of a right-hand side,
+ * without the force balance, friction and bearing): the stiff part is the
+ * chambers' coupling to their ports and lines; the torque's dependence on
+ * the pressures (the speed row) is left out of them, a non-stiff coupling
+ * (the rotor-line mode is tens of Hz) that only slows the corrector a
+ * little. The speed column is the full right-hand side's. */
 static int cv_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac,
                   void *ud, N_Vector t1, N_Vector t2, N_Vector t3)
 {
-    (void)t3;
     sim_run *r = ud;
     const sim_model *sm = r->sm;
     const int n = sm->nphys;
     const double *yd = N_VGetArrayPointer(y), *fd = N_VGetArrayPointer(fy);
     double *yp = N_VGetArrayPointer(t1), *fp = N_VGetArrayPointer(t2);
+    double *fh = N_VGetArrayPointer(t3);
     memcpy(yp, yd, (size_t)n * sizeof *yp);
+    if (sim_rhs_hydraulic(sm, t, yd, fh) != 0)
+        return 1;
+    r->rhs_hyd++;
     for (int j = 0; j < n; j++) {
         double *col = SUNDenseMatrix_Column(jac, j);
-        const double typ = j == sm->iw ? 1.0 : 1e5;
+        const int full = j == sm->iw;
+        const double typ = full ? 1.0 : 1e5;
         const double h = 1e-7 * fmax(fabs(yd[j]), typ);
         yp[j] = yd[j] + h;
-        const int rc = sim_rhs(sm, t, yp, fp, NULL, NULL);
+        const int rc = full ? sim_rhs(sm, t, yp, fp, NULL, NULL) : sim_rhs_hydraulic(sm, t, yp, fp);
         yp[j] = yd[j];
         if (rc != 0)
             return 1;
+        const double *f0 = full ? fd : fh;
         for (int i = 0; i < n; i++)
-            col[i] = (fp[i] - fd[i]) / h;
+            col[i] = (fp[i] - f0[i]) / h;
+        if (full)
+            r->rhs_full++;
+        else
+            r->rhs_hyd++;
     }
     return 0;
 }
@@ -397,7 +413,7 @@ static cb_status integrate(sim_run *r, double *y, double a, double b,
         CVodeGetNumErrTestFails(r->cv, &netf);
         CVodeGetNumNonlinSolvConvFails(r->cv, &nncf);
         r->steps += ns;
-        r->rhs_calls += nf + nje * sm->nphys;
+        r->rhs_calls += nf;
         r->jac_evals += nje;
         r->err_fails += netf;
         r->conv_fails += nncf;
@@ -431,6 +447,7 @@ typedef struct shoot {
     double scale[SIM_NZ_MAX];
     int tune;              /* 0 none, 1 load area, 2 held p2 */
     int target;            /* 0 none, 1 mean p2, 2 mean q1 */
+    int carry3;            /* p3 carried like the chambers, not an unknown */
     double target_value;
     double *y0, *y1;       /* base start (chambers carried) and end */
     double multiplier;     /* largest |eigenvalue| of the map */
@@ -618,7 +635,7 @@ static cb_status newton(shoot *sh, double tol, double budget_angle, int *iters,
     cb_status st = residual(sh, z, res, err);
     if (st == CB_OK) {
         for (int i = 0; i < sm->nphys; i++)
-            if (i < sm->ip1)
+            if (i < sm->ip1 || (sh->carry3 && i == sm->ip3))
                 sh->y0[i] = sh->y1[i];
         st = residual(sh, z, res, err);
     }
@@ -1027,8 +1044,17 @@ cb_status cb_simulate_run(const cb_model *m, const cb_simulate_settings *s,
     sh.span = sm->shift;
     const double pscale = fmax(fmax(q->p1, q->p2), CB_BAR);
     const int line_idx[3] = {sm->ip1, sm->ip2, sm->ip3};
+    /* a P3 line whose supply resistance relaxes it within a hundredth of
+     * the map (R3 V3 / K: 15 us on the reference, the map 9 ms) forgets
+     * its start like a chamber: carried, not an unknown (one Jacobian
+     * column fewer) */
+    if (!sm->held[3]) {
+        const double k3 = sm->line_k * (sm->k0 + sm->kslope * fmax(s->p3, 0.0));
+        const double tau3 = s->p3_resistance * s->line_volume[2] / k3;
+        sh.carry3 = tau3 < 0.01 * sh.span / q->omega;
+    }
     for (int k = 0; k < 3; k++)
-        if (!sm->held[k + 1]) {
+        if (!sm->held[k + 1] && !(k == 2 && sh.carry3)) {
             sh.idx[sh.nz] = line_idx[k];
             sh.scale[sh.nz++] = pscale;
         }
@@ -1083,7 +1109,7 @@ cb_status cb_simulate_run(const cb_model *m, const cb_simulate_settings *s,
     r->stable = sh.multiplier < 1.0;
     r->revolutions = run.angle / (2.0 * M_PI);
     r->steps = run.steps;
-    r->rhs_calls = run.rhs_calls;
+    r->rhs_calls = run.rhs_calls + run.rhs_full + run.rhs_hyd;
     fill_results(sm, r, ystart, y0, sh.span);
     if (!finite_results(r))
         st = cb_error_set(err, CB_ERR_NUMERIC, "simulate: a result is not finite");

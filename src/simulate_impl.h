@@ -116,6 +116,11 @@ void sim_teardown(sim_model *sm);
 int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
             double *acc, sim_out *out);
 
+/* The chamber and line rows of sim_rhs alone (dy[iw] set to 0): the same
+ * hydraulics without the force balance, friction and bearing, for the
+ * Newton matrix of the integrator. */
+int sim_rhs_hydraulic(const sim_model *sm, double theta, const double *y, double *dy);
+
 /* Valve of chamber c of piston i at lobe phase psi. */
 void sim_valve_at(const sim_model *sm, int c, double psi, int *port,
                   double *area, double *dh, double *xi);

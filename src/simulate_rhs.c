@@ -83,8 +83,10 @@ static double groove_coefficient(const sim_model *sm, int c, int i, int port,
     return 0.0;
 }
 
-int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
-            double *acc, sim_out *out)
+/* The right-hand side; without `mech` the hydraulic rows only (chambers
+ * and lines: no force balance, friction or bearing; dy[iw] = 0). */
+static int rhs_eval(const sim_model *sm, double theta, const double *y, double *dy,
+                    double *acc, sim_out *out, int mech)
 {
     const double w = y[sm->iw];
     if (!(w > sm->w_floor) || !isfinite(w))
@@ -147,6 +149,8 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
         /* the case (part of the P3 node) gives up what the pistons sweep */
         qcase += qh + sm->area_head * kin[1] * w;
 
+        if (!mech)
+            continue;
         const cb_piston_input in = {kin[0], kin[1], kin[2], w, pc[0], pc[1], p3};
         cb_piston_forces f;
         if (cb_piston_force_balance_trusted(&sm->geom, &in, sm->friction ? &sm->fr : NULL,
@@ -177,7 +181,7 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
 
     /* bearing at the instantaneous loads (fig. 5 axial force) */
     double moment = 0.0;
-    if (sm->bearing) {
+    if (sm->bearing && mech) {
         double fa = 0.0;
         for (int k = 1; k <= 3; k++)
             fa += pport[k] * d->port[k - 1].distributor_area;
@@ -186,7 +190,7 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
                                    w / CB_RPM, sm->nu, &bm, NULL) == CB_OK)
             moment = bm.total_nm;
     }
-    dy[sm->iw] = (torque - moment) / sm->inertia / w;
+    dy[sm->iw] = mech ? (torque - moment) / sm->inertia / w : 0.0;
 
     /* lines: net inflow from the machine side, then the boundary */
     const double net1 = -qport[1] - q13 + q21;
@@ -266,4 +270,15 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
         out->bearing_moment = moment;
     }
     return 0;
+}
+
+int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
+            double *acc, sim_out *out)
+{
+    return rhs_eval(sm, theta, y, dy, acc, out, 1);
+}
+
+int sim_rhs_hydraulic(const sim_model *sm, double theta, const double *y, double *dy)
+{
+    return rhs_eval(sm, theta, y, dy, NULL, NULL, 0);
 }
