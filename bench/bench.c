@@ -185,7 +185,8 @@ static void simulate_figures(const cb_model *m, int reps)
         printf("  per revolution integrated         %9.2f ms               target <=   1 ms: %s\n",
                1e3 * tr, met(tr <= 1e-3));
         printf("    (%.3f revolutions in all: shooting with %d Newton steps, its Jacobian columns, the record;\n"
-               "     %ld CVODE steps = %.0f a revolution, %ld right-hand sides, %.2f us a step)\n",
+               "     %ld CVODE steps = %.0f a revolution, %ld right-hand-side evaluations (full, or the\n"
+               "     hydraulic rows of the Newton matrix), %.2f us a step)\n",
                revs, newton, steps, steps / revs, rhs, 1e6 * ts / (double)steps);
     }
     printf("\n");

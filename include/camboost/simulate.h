@@ -125,17 +125,17 @@ typedef struct cb_simulate_settings {
     int revolutions;        /* cap on the revolutions integrated (40) */
     int samples;            /* samples of the recorded revolution (3600) */
     double rtol;            /* CVODE relative tolerance (1e-6) */
-    double atol;            /* CVODE absolute tolerance on pressures, Pa (1) */
+    double atol;            /* CVODE absolute tolerance on pressures, Pa (300) */
     double settle_tol;      /* relative change of the line pressures and
                                the speed over the recorded revolution
-                               below which it counts as settled (1e-4) */
+                               below which it counts as settled (1e-3) */
 } cb_simulate_settings;
 
 /* Defaults: form Q1_P2, Q1 20 L/min (the paper's ripple point) and p2
  * 550 bar (p1 then about 232 bar on the reference design), p1 200 bar for
  * the other form, p3 20 bar, 50 degC, all losses, orifice load (Cd 0.7),
  * 0.5 L lines, P3 supply 0.01 bar/(L/min), the inertia estimate, 40
- * revolutions at most, 3600 samples, rtol 1e-7 with 300 Pa absolute,
+ * revolutions at most, 3600 samples, rtol 1e-6 with 300 Pa absolute,
  * settled below 1e-3. */
 void cb_simulate_settings_default(cb_simulate_settings *s);
 
