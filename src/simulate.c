@@ -35,7 +35,7 @@ void cb_simulate_settings_default(cb_simulate_settings *s)
     s->bulk_scale = 1.0;
     s->revolutions = 40;
     s->samples = 3600;
-    s->rtol = 1e-6;
+    s->rtol = 1e-7;
     s->atol = 300.0;
     s->settle_tol = 1e-3;
 }
@@ -146,6 +146,7 @@ typedef struct sim_run {
     double angle;   /* rad integrated in all */
     long steps, rhs_calls, jac_evals, err_fails, conv_fails;
     long rhs_full, rhs_hyd; /* Jacobian evaluations of either kind */
+    int means_only; /* quadratures: the time means only (sim_rhs_means) */
     int rhs_fail;
 } sim_run;
 
@@ -158,6 +159,8 @@ static int cv_rhs(sunrealtype t, N_Vector y, N_Vector dy, void *ud)
 static int cv_quad(sunrealtype t, N_Vector y, N_Vector dq, void *ud)
 {
     sim_run *r = ud;
+    if (r->means_only)
+        return sim_rhs_means(r->sm, t, N_VGetArrayPointer(y), r->scratch, N_VGetArrayPointer(dq));
     return sim_rhs(r->sm, t, N_VGetArrayPointer(y), r->scratch, N_VGetArrayPointer(dq), NULL);
 }
 
@@ -489,7 +492,10 @@ static cb_status residual(shoot *sh, const double *z, double *res, cb_error *err
     double start[SIM_NZ_MAX];
     for (int j = 0; j < sh->nz; j++)
         start[j] = sh->idx[j] >= 0 ? sh->y1[sh->idx[j]] : 0.0;
+    /* the map needs the time means of p2 and Q1 only, not the energies */
+    sh->run->means_only = 1;
     cb_status st = integrate(sh->run, sh->y1, 0.0, sh->span, NULL, err);
+    sh->run->means_only = 0;
     if (st != CB_OK)
         return st;
     if (sh->span < sm->period) {

@@ -121,6 +121,12 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
  * Newton matrix of the integrator. */
 int sim_rhs_hydraulic(const sim_model *sm, double theta, const double *y, double *dy);
 
+/* The integrals of sim_rhs from the hydraulic rows alone: the time, the
+ * means of the line pressures and flows (SIM_ACC_P1 .. SIM_ACC_TIME) and
+ * the throttling, leakage, source and load powers are those of sim_rhs;
+ * the friction, bearing and piston kinetic terms are 0. */
+int sim_rhs_means(const sim_model *sm, double theta, const double *y, double *dy, double *acc);
+
 /* Valve of chamber c of piston i at lobe phase psi. */
 void sim_valve_at(const sim_model *sm, int c, double psi, int *port,
                   double *area, double *dh, double *xi);

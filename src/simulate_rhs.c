@@ -282,3 +282,8 @@ int sim_rhs_hydraulic(const sim_model *sm, double theta, const double *y, double
 {
     return rhs_eval(sm, theta, y, dy, NULL, NULL, 0);
 }
+
+int sim_rhs_means(const sim_model *sm, double theta, const double *y, double *dy, double *acc)
+{
+    return rhs_eval(sm, theta, y, dy, acc, NULL, 0);
+}
