@@ -124,7 +124,7 @@ typedef struct cb_simulate_settings {
                                checks of the stiff-oil limit) */
     int revolutions;        /* cap on the revolutions integrated (40) */
     int samples;            /* samples of the recorded revolution (3600) */
-    double rtol;            /* CVODE relative tolerance (1e-6) */
+    double rtol;            /* CVODE relative tolerance (1e-7) */
     double atol;            /* CVODE absolute tolerance on pressures, Pa (300) */
     double settle_tol;      /* relative change of the line pressures and
                                the speed over the recorded revolution
@@ -135,7 +135,7 @@ typedef struct cb_simulate_settings {
  * 550 bar (p1 then about 232 bar on the reference design), p1 200 bar for
  * the other form, p3 20 bar, 50 degC, all losses, orifice load (Cd 0.7),
  * 0.5 L lines, P3 supply 0.01 bar/(L/min), the inertia estimate, 40
- * revolutions at most, 3600 samples, rtol 1e-6 with 300 Pa absolute,
+ * revolutions at most, 3600 samples, rtol 1e-7 with 300 Pa absolute,
  * settled below 1e-3. */
 void cb_simulate_settings_default(cb_simulate_settings *s);
 
