@@ -123,9 +123,21 @@ int sim_rhs(const sim_model *sm, double theta, const double *y, double *dy,
 /* The same divided by wd = d(independent variable)/dt: omega gives
  * d/dtheta (what sim_rhs passes), 1 gives d/dt, defined at any speed
  * (omega = 0 included: the transients, simulate_time.c); no speed floor.
- * The accumulators are divided the same way. */
-int sim_rhs_core(const sim_model *sm, double theta, const double *y, double wd, double *dy,
-                double *acc, sim_out *out);
+ * The accumulators are divided the same way. mech 0: the hydraulic rows
+ * only (see sim_rhs_hydraulic). */
+int sim_rhs_core(const sim_model *sm, double theta, const double *y, double wd, int mech,
+                 double *dy, double *acc, sim_out *out);
+
+/* The chamber and line rows of sim_rhs alone (dy[iw] set to 0): the same
+ * hydraulics without the force balance, friction and bearing, for the
+ * Newton matrix of the integrator. */
+int sim_rhs_hydraulic(const sim_model *sm, double theta, const double *y, double *dy);
+
+/* The integrals of sim_rhs from the hydraulic rows alone: the time, the
+ * means of the line pressures and flows (SIM_ACC_P1 .. SIM_ACC_TIME) and
+ * the throttling, leakage, source and load powers are those of sim_rhs;
+ * the friction, bearing and piston kinetic terms are 0. */
+int sim_rhs_means(const sim_model *sm, double theta, const double *y, double *dy, double *acc);
 
 /* Valve of chamber c of piston i at lobe phase psi. */
 void sim_valve_at(const sim_model *sm, int c, double psi, int *port,

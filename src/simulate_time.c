@@ -117,7 +117,7 @@ typedef struct tr_run {
 static int tr_eval(const tr_run *r, const double *y, double *dy, double *acc, sim_out *out)
 {
     const sim_model *sm = r->sm;
-    const int rc = sim_rhs_core(sm, y[r->ith], y, 1.0, dy, acc, out);
+    const int rc = sim_rhs_core(sm, y[r->ith], y, 1.0, 1, dy, acc, out);
     if (rc != 0)
         return rc;
     if (r->stuck) {
@@ -159,7 +159,7 @@ static int tr_rest_torque(tr_run *r, const double *y, int dir, double *net)
     memcpy(r->yw, y, (size_t)r->n * sizeof *y);
     r->yw[sm->iw] = dir > 0 ? 0.0 : -TR_W_REST;
     sim_out o;
-    const int rc = sim_rhs_core(sm, y[r->ith], r->yw, 1.0, r->scratch, NULL, &o);
+    const int rc = sim_rhs_core(sm, y[r->ith], r->yw, 1.0, 1, r->scratch, NULL, &o);
     *net = o.torque - dir * o.bearing_moment;
     return rc;
 }

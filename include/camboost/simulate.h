@@ -125,11 +125,11 @@ typedef struct cb_simulate_settings {
                                checks of the stiff-oil limit) */
     int revolutions;        /* cap on the revolutions integrated (40) */
     int samples;            /* samples of the recorded revolution (3600) */
-    double rtol;            /* CVODE relative tolerance (1e-6) */
-    double atol;            /* CVODE absolute tolerance on pressures, Pa (1) */
+    double rtol;            /* CVODE relative tolerance (1e-7) */
+    double atol;            /* CVODE absolute tolerance on pressures, Pa (300) */
     double settle_tol;      /* relative change of the line pressures and
                                the speed over the recorded revolution
-                               below which it counts as settled (1e-4) */
+                               below which it counts as settled (1e-3) */
 } cb_simulate_settings;
 
 /* Defaults: form Q1_P2, Q1 20 L/min (the paper's ripple point) and p2
