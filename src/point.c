@@ -627,6 +627,7 @@ static cb_status solve_once(const cb_model *m, const cb_conditions *c, double t_
         memcpy(p->reason, text, len);
         p->reason[len] = '\0';
     }
+    point_friction_track_pass(&e);
     point_warnings(&e, p, several ? CB_WARN_MULTIPLE_SOLUTIONS : 0u, several ? multiple : NULL);
 done:
     p->temp = t_in;

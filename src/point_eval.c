@@ -141,8 +141,7 @@ static double chamber_drop(const point_eval *e, int c, int k, double q)
  * and force balance whichever piston and block step it is (the groove
  * drops depend on the phase alone, model.c), so a pass evaluates each of
  * the n phases once and the N_P pistons read them. Fills e->step[k];
- * the per-phase extremes (filling pressures, P3 drop, friction asked)
- * are kept here. */
+ * the per-phase extremes (filling pressures, P3 drop) are kept here. */
 static void phase_eval(point_eval *e, int k, double *throttle)
 {
     const cb_model *m = e->m;
@@ -184,15 +183,6 @@ static void phase_eval(point_eval *e, int k, double *throttle)
         } else {
             s->state = POINT_STEP_LOCKED;
         }
-    } else if (friction) {
-        /* what the balance asked of the curves, for the fit-range warnings
-         * (point_warn.c): the converged loads and speeds */
-        point_friction_track(&e->frb, cb_friction_sommerfeld(e->mu, f->speed_rb_ms, f->pstar_rb_pa),
-                             f->pstar_rb_pa);
-        point_friction_track(&e->fpb, cb_friction_sommerfeld(e->mu, f->speed_pb_ms, f->pstar_pbh_pa),
-                             f->pstar_pbh_pa);
-        point_friction_track(&e->fpb, cb_friction_sommerfeld(e->mu, f->speed_pb_ms, f->pstar_pbf_pa),
-                             f->pstar_pbf_pa);
     }
     s->qh = s->qf = 0.0;
     if (e->q_in[1] && (e->losses & CB_LOSS_LEAKAGE)) {
@@ -201,6 +191,28 @@ static void phase_eval(point_eval *e, int k, double *throttle)
         const int hp = m->port[CB_HEAD][k], fp = m->port[CB_FOOT][k];
         s->qh = point_ring(e, m->d.head_ring_alpha, e->p[hp] - e->p[3]);
         s->qf = point_ring(e, m->d.foot_ring_alpha, e->p[fp] - e->p[hp]);
+    }
+}
+
+void point_friction_track_pass(point_eval *e)
+{
+    point_friction_track_reset(&e->frb);
+    point_friction_track_reset(&e->fpb);
+    if (!(e->losses & CB_LOSS_FRICTION))
+        return;
+    /* what the balance asked of the curves at each phase: the converged
+     * loads and speeds */
+    for (int k = 0; k < e->m->steps; k++) {
+        const point_step *s = &e->step[k];
+        if (s->state != POINT_STEP_LOADED)
+            continue;
+        const cb_piston_forces *f = &s->f;
+        point_friction_track(&e->frb, cb_friction_sommerfeld(e->mu, f->speed_rb_ms, f->pstar_rb_pa),
+                             f->pstar_rb_pa);
+        point_friction_track(&e->fpb, cb_friction_sommerfeld(e->mu, f->speed_pb_ms, f->pstar_pbh_pa),
+                             f->pstar_pbh_pa);
+        point_friction_track(&e->fpb, cb_friction_sommerfeld(e->mu, f->speed_pb_ms, f->pstar_pbf_pa),
+                             f->pstar_pbf_pa);
     }
 }
 
@@ -217,8 +229,6 @@ static int sweep(point_eval *e)
     e->min_fill = INFINITY;
     for (int k = 0; k < 4; k++)
         e->min_fill_port[k] = INFINITY;
-    point_friction_track_reset(&e->frb);
-    point_friction_track_reset(&e->fpb);
     e->max_drop3 = 0.0;
     e->liftoff = 0;
     e->locked = 0;

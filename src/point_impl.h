@@ -263,6 +263,11 @@ double point_friction_work_load(const cb_friction_family *f);
 /* Reset the pass's record of what it asked of the curves. */
 void point_friction_track_reset(point_friction *f);
 
+/* What the last pass of e asked of the friction curves (e->frb, e->fpb),
+ * from its per-phase forces: once, for the solved state's warnings, not in
+ * every pass of the search. */
+void point_friction_track_pass(point_eval *e);
+
 /* Record one coefficient asked of f at p* `load` and Sommerfeld number s. */
 static inline void point_friction_track(point_friction *f, double s, double load)
 {
