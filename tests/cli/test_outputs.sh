@@ -214,8 +214,10 @@ case "$BIN" in
     ;;
 esac
 
-# SIGTERM while the map is being computed: nothing at all is written
-"$BIN" map --p1 50:400:60 --q1 2:80:60 --quiet --threads 1 -o "$TMP/sig_compute" >/dev/null 2>&1 &
+# SIGTERM while the map is being computed: nothing at all is written (a
+# 100 x 100 map at 0.25 deg on one thread: about 2 s of computing on the
+# development machine, so the signal at 0.5 s always lands before writing)
+"$BIN" map --p1 50:400:100 --q1 2:80:100 --step 0.25 --quiet --threads 1 -o "$TMP/sig_compute" >/dev/null 2>&1 &
 pid=$!
 sleep 0.5
 kill -TERM "$pid"
