@@ -231,11 +231,6 @@ static void run_free(sim_run *r)
         SUNContext_Free(&r->ctx);
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 static cb_status run_create(sim_run *r, sim_model *sm, double omega, cb_error *err)
 {
@@ -276,39 +271,10 @@ static cb_status run_create(sim_run *r, sim_model *sm, double omega, cb_error *e
         run_free(r);
         return cb_error_set(err, CB_ERR_NOMEM, "simulate: CVODE set-up failed");
     }
-    /* restart points, as block angles in [0, period): the valve switches
-     * (lobe phases psi0 and psi0 + out_span of every piston), where the
-     * open port changes, and the edges of every closed (trapped) phase: a
-     * BDF step straddling a closing can miss the change of the dynamics
-     * (the derivative vanishes at a dead centre on both sides) */
-    double edge[4 * SIM_VALVE_EDGES];
-    int ne = 0;
-    edge[ne++] = 0.0;
-    edge[ne++] = sm->out_span;
-    for (int c = 0; c < 2; c++)
-        for (int e = 0; e < 2; e++) {
-            const sim_valve *v = &sm->valve[c][e];
-            for (int k = 0; k + 1 < SIM_VALVE_NODES && ne < 4 * SIM_VALVE_EDGES; k++)
-                if (v->port[k] != v->port[k + 1] && k + 2 < SIM_VALVE_NODES)
-                    edge[ne++] = e * sm->out_span + v->span * (k + 1) / (SIM_VALVE_NODES - 1);
-                else if ((v->area[k] > 0.0) != (v->area[k + 1] > 0.0))
-                    edge[ne++] = e * sm->out_span + v->span * (v->area[k] > 0.0 ? k : k + 1) /
-                                                     (SIM_VALVE_NODES - 1);
-        }
-    int nb = 0;
-    for (int i = 0; i < sm->np; i++)
-        for (int e = 0; e < ne; e++) {
-            double th = fmod(sm->psi0 + edge[e] - sm->phase[i], sm->period);
-            if (th < 0.0)
-                th += sm->period;
-            r->brk[nb++] = th;
-        }
-    qsort(r->brk, (size_t)nb, sizeof *r->brk, cmp_double);
-    int u = 0;
-    for (int i = 0; i < nb; i++)
-        if (u == 0 || r->brk[i] - r->brk[u - 1] > 1e-9)
-            r->brk[u++] = r->brk[i];
-    r->nbrk = u;
+    /* restart points: the valve switches and the edges of every trapped
+     * phase (a BDF step straddling a closing can miss the change of the
+     * dynamics: the derivative vanishes at a dead centre on both sides) */
+    r->nbrk = sim_switch_angles(sm, r->brk);
     return CB_OK;
 }
 

@@ -139,6 +139,12 @@ int sim_rhs_hydraulic(const sim_model *sm, double theta, const double *y, double
  * the friction, bearing and piston kinetic terms are 0. */
 int sim_rhs_means(const sim_model *sm, double theta, const double *y, double *dy, double *acc);
 
+/* The block angles in [0, period) where a valve switches or a trapped
+ * phase begins or ends, for every piston, sorted and without repeats, into
+ * brk (room for 4 SIM_VALVE_EDGES SIM_MAX_PISTONS); returns how many. The
+ * restart points of both drivers (simulate.c, simulate_time.c). */
+int sim_switch_angles(const sim_model *sm, double *brk);
+
 /* Valve of chamber c of piston i at lobe phase psi. */
 void sim_valve_at(const sim_model *sm, int c, double psi, int *port,
                   double *area, double *dh, double *xi);

@@ -214,48 +214,6 @@ static void tr_silent(int code, const char *module, const char *function, char *
     (void)code, (void)module, (void)function, (void)msg, (void)ud;
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-/* The valve switch angles of the block within a lobe period, sorted: the
- * dead-centre switches of every piston, where the open port changes and
- * the edges of every closed (trapped) phase (the restart points of the
- * periodic-state driver, simulate.c run_create). */
-static int switch_angles(const sim_model *sm, double *brk)
-{
-    double edge[4 * SIM_VALVE_EDGES];
-    int ne = 0;
-    edge[ne++] = 0.0;
-    edge[ne++] = sm->out_span;
-    for (int c = 0; c < 2; c++)
-        for (int e = 0; e < 2; e++) {
-            const sim_valve *v = &sm->valve[c][e];
-            for (int k = 0; k + 1 < SIM_VALVE_NODES && ne < 4 * SIM_VALVE_EDGES; k++)
-                if (v->port[k] != v->port[k + 1] && k + 2 < SIM_VALVE_NODES)
-                    edge[ne++] = e * sm->out_span + v->span * (k + 1) / (SIM_VALVE_NODES - 1);
-                else if ((v->area[k] > 0.0) != (v->area[k + 1] > 0.0))
-                    edge[ne++] = e * sm->out_span +
-                                 v->span * (v->area[k] > 0.0 ? k : k + 1) / (SIM_VALVE_NODES - 1);
-        }
-    int nb = 0;
-    for (int i = 0; i < sm->np; i++)
-        for (int e = 0; e < ne; e++) {
-            double th = fmod(sm->psi0 + edge[e] - sm->phase[i], sm->period);
-            if (th < 0.0)
-                th += sm->period;
-            brk[nb++] = th;
-        }
-    qsort(brk, (size_t)nb, sizeof *brk, cmp_double);
-    int u = 0;
-    for (int i = 0; i < nb; i++)
-        if (u == 0 || brk[i] - brk[u - 1] > 1e-9)
-            brk[u++] = brk[i];
-    return u;
-}
-
 /* the first switch angle above theta */
 static double next_switch(const tr_run *r, double theta)
 {
@@ -334,7 +292,7 @@ static cb_status tr_create(tr_run *r, sim_model *sm, const double *y0, double w_
         tr_free(r);
         return cb_error_set(err, CB_ERR_NOMEM, "transient: CVODE set-up failed");
     }
-    r->nbrk = switch_angles(sm, r->brk);
+    r->nbrk = sim_switch_angles(sm, r->brk);
     return CB_OK;
 }
 
