@@ -423,15 +423,8 @@ cb_status cb_transient_write(const cb_transient_result *r, const char *dir,
                              const cb_write_options *o, cb_write_report *rep,
                              cb_error *err)
 {
-    cb_write_options def;
-    if (!o) {
-        cb_write_options_default(&def);
-        o = &def;
-    }
-    cb_write_report local;
-    if (!rep)
-        rep = &local;
-    memset(rep, 0, sizeof *rep);
+    cb_write_frame frame;
+    cb_write_begin(&frame, &o, &rep);
     if (!r || !r->time || r->n < 2)
         return cb_error_set(err, CB_ERR_INPUT, "transient: no result to write (run cb_transient_run first)");
     transient_row *rows = calloc((size_t)r->n, sizeof *rows);
