@@ -470,7 +470,9 @@ cb_status cb_transient_write(const cb_transient_result *r, const char *dir,
         "plot 'transient.csv' skip 1 using 1:4 with lines lw 2 lc rgb '#d55e00' title 'p_2', "
         "'' skip 1 using 1:3 with lines lw 1.5 lc rgb '#009e73' title 'p_1'\n"
         "unset multiplot\n",
-        r->kind == CB_TRANSIENT_STARTUP ? "Start-up from rest under a Q1 step" : "Load step",
+        r->kind != CB_TRANSIENT_STARTUP ? "Load step"
+        : r->speed0 > 0.0               ? "Flying start under a Q1 step"
+                                        : "Start-up from rest under a Q1 step",
         r->load_area0 / CB_MM2, r->load_area1 / CB_MM2, r->speed0 / CB_RPM, r->speed_end / CB_RPM, run,
         r->p2_0 / CB_BAR, r->p2_end / CB_BAR, r->p1_peak / CB_BAR, r->p2_peak / CB_BAR, tau);
     if (k < 0 || (size_t)k >= sizeof body)
