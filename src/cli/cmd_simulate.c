@@ -182,24 +182,31 @@ static int parse_simulate(int argc, char **argv, simulate_opts *o)
     return CLI_OK;
 }
 
+/* Finish the --json summary j (its build status st): the output directory
+ * and the files written there, then stdout. Frees j. */
+static int json_finish(const simulate_opts *o, cb_json *j, cb_status st, const cb_write_report *rep,
+                       cb_error *err)
+{
+    const char *files[CB_WRITE_MAX_FILES];
+    for (size_t i = 0; i < rep->nfiles; i++)
+        files[i] = rep->files[i];
+    if (st == CB_OK && (cb_json_add_text(j, "output_dir", o->outdir) != CB_OK ||
+                        cb_json_add_texts(j, "files", files, rep->nfiles) != CB_OK))
+        st = CB_ERR_NOMEM;
+    if (st == CB_OK)
+        st = cb_json_write(stdout, j, err);
+    cb_json_free(j);
+    return st == CB_OK ? CLI_OK : cli_fail(CLI_FAIL, "stdout: JSON output failed");
+}
+
 static int report(const simulate_opts *o, const cb_simulate_result *r, const cb_design *d,
                   const cb_write_report *rep)
 {
     cb_error err;
     const cb_field_table *t = cb_field_table_find("simulate");
     if (o->json) {
-        const char *files[CB_WRITE_MAX_FILES];
-        for (size_t i = 0; i < rep->nfiles; i++)
-            files[i] = rep->files[i];
         cb_json *j = cb_json_new();
-        cb_status st = j ? cb_json_add_record(j, NULL, t, r, &err) : CB_ERR_NOMEM;
-        if (st == CB_OK && (cb_json_add_text(j, "output_dir", o->outdir) != CB_OK ||
-                            cb_json_add_texts(j, "files", files, rep->nfiles) != CB_OK))
-            st = CB_ERR_NOMEM;
-        if (st == CB_OK)
-            st = cb_json_write(stdout, j, &err);
-        cb_json_free(j);
-        return st == CB_OK ? CLI_OK : cli_fail(CLI_FAIL, "stdout: JSON output failed");
+        return json_finish(o, j, j ? cb_json_add_record(j, NULL, t, r, &err) : CB_ERR_NOMEM, rep, &err);
     }
     printf("simulate, design %s: %s, %s; wrote %zu files in %s\n", d->name,
            r->settled ? "settled" : "NOT settled", r->stable ? "stable" : "UNSTABLE periodic state",
@@ -251,19 +258,8 @@ static int transient(const simulate_opts *o)
         cli_warn_report(&rep);
     const cb_field_table *t = cb_field_table_find("transient");
     if (rc == CLI_OK && o->json) {
-        const char *files[CB_WRITE_MAX_FILES];
-        for (size_t i = 0; i < rep.nfiles; i++)
-            files[i] = rep.files[i];
         cb_json *j = cb_json_new();
-        cb_status st = j ? cb_json_add_record(j, NULL, t, &r, &err) : CB_ERR_NOMEM;
-        if (st == CB_OK && (cb_json_add_text(j, "output_dir", o->outdir) != CB_OK ||
-                            cb_json_add_texts(j, "files", files, rep.nfiles) != CB_OK))
-            st = CB_ERR_NOMEM;
-        if (st == CB_OK)
-            st = cb_json_write(stdout, j, &err);
-        cb_json_free(j);
-        if (st != CB_OK)
-            rc = cli_fail(CLI_FAIL, "stdout: JSON output failed");
+        rc = json_finish(o, j, j ? cb_json_add_record(j, NULL, t, &r, &err) : CB_ERR_NOMEM, &rep, &err);
     } else if (rc == CLI_OK) {
         printf("transient %s, design %s: wrote %zu files in %s\n",
                ts.kind == CB_TRANSIENT_STARTUP ? "startup" : "load-step", d.name, rep.nfiles, o->outdir);
@@ -309,19 +305,9 @@ static int precompression(const simulate_opts *o)
         cli_warn_report(&rep);
     const cb_field_table *t = cb_field_table_find("precompression_case");
     if (rc == CLI_OK && o->json) {
-        const char *files[CB_WRITE_MAX_FILES];
-        for (size_t i = 0; i < rep.nfiles; i++)
-            files[i] = rep.files[i];
         cb_json *j = cb_json_new();
-        cb_status st = j ? cb_json_add_records(j, "cases", t, r.rows, (size_t)r.n, &err) : CB_ERR_NOMEM;
-        if (st == CB_OK && (cb_json_add_text(j, "output_dir", o->outdir) != CB_OK ||
-                            cb_json_add_texts(j, "files", files, rep.nfiles) != CB_OK))
-            st = CB_ERR_NOMEM;
-        if (st == CB_OK)
-            st = cb_json_write(stdout, j, &err);
-        cb_json_free(j);
-        if (st != CB_OK)
-            rc = cli_fail(CLI_FAIL, "stdout: JSON output failed");
+        rc = json_finish(o, j, j ? cb_json_add_records(j, "cases", t, r.rows, (size_t)r.n, &err) : CB_ERR_NOMEM,
+                         &rep, &err);
     } else if (rc == CLI_OK) {
         printf("precompression study, design %s, Q1 %.2f L/min, p2 %.1f bar: %d cases; wrote %zu files in %s\n",
                d.name, ps.sim.q1 / CB_LPM, ps.sim.p2 / CB_BAR, r.n, rep.nfiles, o->outdir);
