@@ -14,19 +14,6 @@
 #include "forces_impl.h"
 #include "point_impl.h"
 
-/* The friction callback of the force balance: the family's coefficient at
- * the contact's Sommerfeld number and load, scaled, capped at CB_COF_MAX. */
-static double cof_eval(void *ctx, double speed, double load)
-{
-    point_friction *f = ctx;
-    /* what the pass asks of the curves, for the fit-range warnings (point_warn.c) */
-    point_friction_track(f, cb_friction_sommerfeld(f->mu, speed, load), load);
-    /* = cb_friction_family_eval(family, cb_friction_sommerfeld(mu, speed,
-     * load), load), prepared (friction_impl.h) */
-    const double cof = f->scale * friction_prep_eval(f->prep, f->family, f->mu, speed, load);
-    return cof < CB_COF_MAX ? cof : CB_COF_MAX; /* fmin(CB_COF_MAX, cof), NaN too, inlined */
-}
-
 cb_status point_eval_init(point_eval *e, const cb_model *m, const cb_conditions *c)
 {
     memset(e, 0, sizeof *e);
@@ -50,11 +37,8 @@ cb_status point_eval_init(point_eval *e, const cb_model *m, const cb_conditions 
     e->nu_factor = cb_leak_ring(1.0, 1.0, e->nu, m->d.leak_exponent);
     e->p_cav = cb_fluid_cavitation_pressure(&m->fluid);
     if (e->losses & CB_LOSS_FRICTION) {
-        e->frb = (point_friction){.family = &m->rb, .mu = e->mu, .scale = m->d.rb_scale,
-                                  .prep = &m->rb_prep, .p_work = point_friction_work_load(&m->rb)};
-        e->fpb = (point_friction){.family = &m->pb, .mu = e->mu, .scale = m->d.pb_scale,
-                                  .prep = &m->pb_prep, .p_work = point_friction_work_load(&m->pb)};
-        e->fr = (cb_piston_friction){cof_eval, cof_eval, &e->frb, &e->fpb, 1};
+        e->frb = (point_friction){.family = &m->rb, .p_work = point_friction_work_load(&m->rb)};
+        e->fpb = (point_friction){.family = &m->pb, .p_work = point_friction_work_load(&m->pb)};
         e->fp = (cb_piston_friction_prep){&m->rb_prep, &m->pb_prep, &m->rb, &m->pb,
                                           e->mu, m->d.rb_scale, m->d.pb_scale, CB_COF_MAX};
     }
@@ -166,8 +150,10 @@ static void phase_eval(point_eval *e, int k, double *throttle)
     }
     cb_piston_forces *f = &s->f;
     const int friction = (e->losses & CB_LOSS_FRICTION) != 0;
-    /* geometry checked at model build, states finite by construction;
-     * = cb_piston_force_balance_trusted with e->fr (cof_eval) */
+    /* geometry checked at model build, states finite by construction; the
+     * trusted force balance with the friction families prepared (e->fp:
+     * each family's coefficient at the contact's Sommerfeld number and
+     * load, scaled, capped at CB_COF_MAX) */
     const cb_status st = cb_piston_force_balance_step(&e->geom, &m->fstep[k], w, s->pch[CB_HEAD],
                                                       s->pch[CB_FOOT], e->p[3],
                                                       friction ? &e->fp : NULL, f);

@@ -162,8 +162,6 @@
 
 typedef struct point_friction {
     const cb_friction_family *family;
-    double mu, scale;
-    const friction_prep *prep; /* the family prepared (model_impl.h) */
     /* what the last pass asked of the curves (src/point_warn.c): the
      * largest p*, and the largest S at a working load (p* >= p_work) */
     double p_work, p_max, s_max;
@@ -186,7 +184,7 @@ typedef struct point_step {
 } point_step;
 
 /* Everything one pass at a trial state needs and produces. Built by
- * point_eval_init, which also points `fr` at `frb`/`fpb`: do not copy. */
+ * point_eval_init; owns its per-phase scratch: do not copy. */
 typedef struct point_eval {
     const cb_model *m;
     const cb_conditions *c;
@@ -196,9 +194,8 @@ typedef struct point_eval {
     double rho, nu, mu, nu_factor, beta[4], p_cav;
     double load_scale;   /* N: largest port pressure difference x A_annulus */
     cb_piston_geometry geom;
-    point_friction frb, fpb;
-    cb_piston_friction fr;
-    cb_piston_friction_prep fp; /* the same friction for the hot loop */
+    point_friction frb, fpb;     /* what the solved pass asked of the curves */
+    cb_piston_friction_prep fp;  /* the friction of the force balance */
     /* state */
     double p[4];         /* [1..3] */
     double omega;
